@@ -1,0 +1,326 @@
+/*
+ * crossblock.h - automatic multiblock decomposition of surfaces, the whole public C API.
+ *
+ * crossblock turns a planar domain with holes, corners and feature lines into a
+ * cross-field, its singularities, a decomposition into four-sided blocks, integer
+ * division numbers and a block-structured quad mesh (Fogg, Armstrong & Robinson,
+ * "Automatic generation of multiblock decompositions of surfaces").
+ *
+ * This header is the manual. It compiles as C99 (and C++), uses no C++ and passes only
+ * int32_t, int64_t, double, size_t, const char* and opaque pointers by value.
+ *
+ * Conventions
+ *   - Every function returns a cb_status; CB_OK is 0. On failure, cb_context_errmsg()
+ *     gives the message of the failed call; out pointers are set to NULL or left at 0.
+ *   - Handles: cb_context owns everything. A cb_geometry or cb_result lives in its
+ *     context's arena until cb_context_reset() or cb_context_destroy(); there is nothing
+ *     to free one by one. Arrays handed back are views into the same arena, valid as
+ *     long as the object they came from.
+ *   - Indices are 0-based. Coordinates are double; "n x 2 doubles" means row-major
+ *     (x0, y0, x1, y1, ...).
+ *   - The library never prints, never calls exit() or abort(), and has no global
+ *     mutable state: distinct contexts may be used from distinct threads at once; one
+ *     context must not be used by two threads at once.
+ *   - Memory: during cb_geometry_parse, cb_geometry_validate and cb_decompose every byte
+ *     comes from the context's arena (caller callbacks, or one fixed buffer); the global
+ *     heap is not touched. Exceptions: cb_geometry_load opens the file with the C
+ *     library's fopen (which may allocate its FILE), and on an error path the C++
+ *     runtime may allocate the internal exception object that carries the error to
+ *     the API boundary.
+ */
+#ifndef CROSSBLOCK_H
+#define CROSSBLOCK_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- version -- */
+
+#define CB_VERSION_MAJOR 0
+#define CB_VERSION_MINOR 1
+#define CB_VERSION_PATCH 0
+/* major * 10000 + minor * 100 + patch */
+#define CB_VERSION_NUMBER (CB_VERSION_MAJOR * 10000 + CB_VERSION_MINOR * 100 + CB_VERSION_PATCH)
+#define CB_VERSION_STRING "0.1.0"
+
+/* The version of the library linked, which may differ from the header's CB_VERSION_NUMBER. */
+int32_t cb_version_number(void);
+/* "major.minor.patch" of the library linked; static text. */
+const char* cb_version_string(void);
+
+/* ----------------------------------------------------------------- status -- */
+
+/* Status codes. They are appended, never renumbered. */
+typedef int32_t cb_status;
+#define CB_OK 0
+#define CB_ERR_USAGE 1           /* a NULL handle or pointer, an index out of range, a bad option */
+#define CB_ERR_PARSE 2           /* input text is not well formed (message: file:line:column) */
+#define CB_ERR_GEOMETRY 3        /* well formed, but not a valid domain (crossing loops, ...) */
+#define CB_ERR_NOMEM 4           /* the arena could not grow; see cb_context_memory() */
+#define CB_ERR_LIMIT 5           /* a documented limit (CB_MAX_*) or a budget was exceeded */
+#define CB_ERR_IO 6              /* a file could not be read */
+#define CB_ERR_NOT_IMPLEMENTED 7 /* the stage or format asked for does not exist yet */
+#define CB_ERR_STAGE 8           /* a pipeline stage failed on valid input */
+#define CB_ERR_CANCELLED 9       /* the progress callback asked to stop */
+#define CB_ERR_INTERNAL 10       /* a bug in crossblock: please report it with the input */
+
+/* A short static description of a status code, e.g. "out of memory". Never NULL. */
+const char* cb_status_string(cb_status code);
+
+/* ----------------------------------------------------------------- limits -- */
+
+/* Input beyond these is refused with CB_ERR_LIMIT, never truncated. */
+#define CB_MAX_LINE_LENGTH 4096         /* bytes in one line of text input, newline excluded */
+#define CB_MAX_INPUT_VERTICES 4000000   /* loop and feature points together, circles included */
+#define CB_MAX_METRIC_SAMPLES 1000000
+/* Coordinates and metric sizes must be finite with magnitude at most 1e150, so that the
+   exact geometric predicates cannot overflow. */
+
+/* ----------------------------------------------------------------- stages -- */
+
+/* The pipeline, in order; cb_options.until names the last stage to run. */
+#define CB_STAGE_GEOMETRY 0    /* parse and validate the domain */
+#define CB_STAGE_TRIANGULATE 1 /* constrained Delaunay triangulation, refined to the metric */
+#define CB_STAGE_FIELD 2       /* cross-field and its singularities */
+#define CB_STAGE_LAYOUT 3      /* separatrices and four-sided blocks */
+#define CB_STAGE_DIVISIONS 4   /* integer division numbers */
+#define CB_STAGE_MESH 5        /* block-structured quad mesh */
+
+/* ---------------------------------------------------------------- context -- */
+
+typedef struct cb_context cb_context;
+
+/* Caller allocator: return size bytes aligned to align (a power of two), or NULL. */
+typedef void* (*cb_alloc_fn)(void* user, size_t size, size_t align);
+/* Give back a block from cb_alloc_fn; size is the size it was asked for. */
+typedef void (*cb_free_fn)(void* user, void* ptr, size_t size);
+
+/*
+ * Creates a context whose arena grows in chunks from alloc/free_fn (both NULL: the C
+ * library's aligned_alloc and free). The context itself is allocated there too.
+ * *out is the context, or NULL on failure (CB_ERR_USAGE if out is NULL or only one of
+ * alloc/free_fn is given, CB_ERR_NOMEM if alloc failed).
+ */
+cb_status cb_context_create(cb_alloc_fn alloc, cb_free_fn free_fn, void* user, cb_context** out);
+
+/*
+ * Creates a context that lives entirely inside buffer[0, size): the caller owns the
+ * buffer and keeps it alive and untouched until cb_context_destroy(). No heap is used.
+ * The context takes CB_CONTEXT_OVERHEAD bytes or fewer of the buffer; the rest is arena.
+ * Errors: CB_ERR_USAGE (NULL buffer or out), CB_ERR_NOMEM (size below the overhead).
+ */
+#define CB_CONTEXT_OVERHEAD 2048
+cb_status cb_context_create_fixed(void* buffer, size_t size, cb_context** out);
+
+/* Destroys a context and every geometry and result in it. NULL is a no-op. */
+void cb_context_destroy(cb_context* ctx);
+
+/*
+ * Forgets every geometry and result of the context (their handles and views become
+ * invalid) and clears the last error. The arena keeps its largest chunk for reuse.
+ * This is also how a context recovers after CB_ERR_NOMEM.
+ */
+cb_status cb_context_reset(cb_context* ctx);
+
+/* Caps the bytes the arena may take from the allocator (0: no cap, the default). A fixed
+   buffer is capped by its size anyway. */
+cb_status cb_context_set_memory_limit(cb_context* ctx, size_t max_bytes);
+
+/*
+ * Memory figures of the arena, in bytes; any pointer may be NULL.
+ *   used: handed out now; peak: the most ever handed out since creation;
+ *   reserved: taken from the allocator or buffer;
+ *   failed_request: the size of the request that caused the last CB_ERR_NOMEM (0: none
+ *   since the last reset).
+ */
+cb_status cb_context_memory(const cb_context* ctx, size_t* used, size_t* peak, size_t* reserved,
+                            size_t* failed_request);
+
+/*
+ * The message of the last failed call on this context, "" if the last call succeeded.
+ * Parse and geometry errors read "name:line:column: error: ..." (text input) or
+ * "name: error: loop 2 vertex 5 ..." (geometry built by calls). Valid until the next
+ * call on the context. NULL ctx gives "".
+ */
+const char* cb_context_errmsg(const cb_context* ctx);
+
+/*
+ * Where the last error was found in an input text: line and column are 1-based
+ * (column counts bytes), offset is the 0-based byte offset. All three are 0 / 0 / -1
+ * when the error had no text location. Any pointer may be NULL.
+ */
+cb_status cb_context_error_location(const cb_context* ctx, int32_t* line, int32_t* column,
+                                    int64_t* offset);
+
+/* ---------------------------------------------------------------- options -- */
+
+/*
+ * Progress: called between and inside long stages with fraction in [0, 1] of that
+ * stage. Return 0 to go on, anything else to stop (the call then fails with
+ * CB_ERR_CANCELLED).
+ */
+typedef int32_t (*cb_progress_fn)(void* user, int32_t stage, double fraction);
+
+typedef struct cb_options {
+    size_t struct_size;          /* sizeof(cb_options) as the caller compiled it */
+    int32_t until;               /* last stage to run, CB_STAGE_*; default CB_STAGE_MESH */
+    int32_t smooth_iterations;   /* cross-field smoothing sweeps (paper Alg. 3); default 3 */
+    double size;                 /* > 0 overrides the geometry's target size; default 0 */
+    double w1;                   /* >= 0 overrides the size weight of Eq. 14; default -1 */
+    double w2;                   /* >= 0 overrides the anisotropy weight of Eq. 14; default -1 */
+    double min_angle_deg;        /* triangulation quality bound; default 28 */
+    int64_t max_vertices;        /* triangulation vertex budget (CB_ERR_LIMIT past it); default 50000000 */
+    cb_progress_fn progress;     /* NULL: no progress reports; default NULL */
+    void* progress_user;         /* passed to progress */
+} cb_options;
+
+/*
+ * Fills options with the defaults above. Pass sizeof(cb_options): a caller built against
+ * an older, shorter struct gets only the fields it knows filled, and cb_decompose uses
+ * defaults for the rest. Errors: CB_ERR_USAGE (NULL, or struct_size too small to hold
+ * struct_size itself).
+ */
+cb_status cb_options_init(cb_options* options, size_t struct_size);
+
+/* --------------------------------------------------------------- geometry -- */
+
+typedef struct cb_geometry cb_geometry;
+
+/* Input formats. */
+#define CB_FORMAT_AUTO 0 /* by the name's extension: ".poly" is POLY, anything else CBG */
+#define CB_FORMAT_CBG 1  /* crossblock format v1: docs/geometry-format.md */
+#define CB_FORMAT_POLY 2 /* Triangle's .poly: boundary segments make loops, the others features */
+
+/*
+ * Parses and validates a geometry from text[0, length) (need not be NUL-terminated).
+ * name is used in messages ("disk.cbg:7:5: error: ..."); NULL means "input".
+ * On success *out is a valid geometry. Errors: CB_ERR_PARSE (syntax), CB_ERR_GEOMETRY
+ * (invalid domain), CB_ERR_LIMIT, CB_ERR_NOMEM, CB_ERR_USAGE; the location is in
+ * cb_context_error_location().
+ */
+cb_status cb_geometry_parse(cb_context* ctx, const char* text, size_t length, const char* name,
+                            int32_t format, cb_geometry** out);
+
+/*
+ * Reads a file and parses it by its extension: .cbg (format v1), .poly. Surface meshes
+ * (.obj, .off, .stl) give CB_ERR_NOT_IMPLEMENTED in this version; other extensions
+ * CB_ERR_USAGE; an unreadable file CB_ERR_IO. Messages name the path as given.
+ */
+cb_status cb_geometry_load(cb_context* ctx, const char* path, cb_geometry** out);
+
+/*
+ * Starts an empty geometry to build by calls. Add loops, features and metric samples,
+ * then cb_geometry_validate() (cb_decompose() validates too). Messages name the
+ * geometry "geometry" and point at loops, features and vertices by 0-based index.
+ */
+cb_status cb_geometry_create(cb_context* ctx, cb_geometry** out);
+
+/*
+ * Adds a closed loop of n >= 3 points, xy being n x 2 doubles; do not repeat the first
+ * point at the end. corners, if not NULL, holds n int32_t: nonzero marks a vertex that is
+ * always a corner (like 'c' in the text format). Either orientation. The data is copied.
+ * Errors: CB_ERR_USAGE (NULL geometry or xy, n < 0), CB_ERR_LIMIT, CB_ERR_NOMEM.
+ * Shape errors (n < 3, crossings) are found by cb_geometry_validate.
+ */
+cb_status cb_geometry_add_loop(cb_geometry* g, const double* xy, int32_t n, const int32_t* corners);
+
+/* Adds a feature (an open polyline the blocks must align with) of n points, n x 2 doubles. */
+cb_status cb_geometry_add_feature(cb_geometry* g, const double* xy, int32_t n);
+
+/* Adds a metric sample at (x, y): target size h1 along angle_deg (degrees from the x axis)
+   and h2 across it. */
+cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, double h2,
+                                 double angle_deg);
+
+/* Sets the global isotropic target size (> 0; default: bounding-box diagonal / 20). */
+cb_status cb_geometry_set_size(cb_geometry* g, double size);
+
+/* Sets w1 (size gradient) and w2 (anisotropy) of Eq. 14, both >= 0; default 50 and 50. */
+cb_status cb_geometry_set_weights(cb_geometry* g, double w1, double w2);
+
+/*
+ * A caller's metric: at (x, y, z) write the target sizes h1, h2 (> 0) and the direction
+ * of h1 in degrees; return 0, or nonzero to fail the stage that asked (CB_ERR_STAGE).
+ * It replaces the metric samples. Called from the thread running cb_decompose.
+ */
+typedef int32_t (*cb_metric_fn)(void* user, double x, double y, double z, double* h1,
+                                double* h2, double* angle_deg);
+cb_status cb_geometry_set_metric_fn(cb_geometry* g, cb_metric_fn fn, void* user);
+
+/*
+ * Checks a built geometry: at least one loop; loops with 3 or more distinct vertices,
+ * no repeated consecutive vertex, nonzero area; no loop crossing or touching itself or
+ * another; one outer loop containing all others, no hole inside another; features
+ * inside the domain, touching the boundary only at their ends, not crossing each other;
+ * finite values, sizes > 0. Then it orients the loops (outer first, counter-clockwise;
+ * holes clockwise) and finds the corners. Parsed geometries are already validated;
+ * adding to a geometry makes it unvalidated again.
+ * Errors: CB_ERR_GEOMETRY, CB_ERR_LIMIT, CB_ERR_NOMEM, CB_ERR_USAGE.
+ */
+cb_status cb_geometry_validate(cb_geometry* g);
+
+/*
+ * Views of a validated geometry (CB_ERR_USAGE before validation). Any out pointer may
+ * be NULL. Loop 0 is the outer loop.
+ *   counts: loops (outer included), features, corners, metric samples.
+ *   loop i: n points, xy being n x 2 doubles, outer loop counter-clockwise, holes clockwise.
+ *   feature i: n points, n x 2 doubles.
+ *   corner i: on loop `loop` at vertex `vertex`, interior angle in degrees, and
+ *     n_c = round(angle / 90) (paper Eq. 10). A vertex is a corner where n_c != 2 or the
+ *     input marked it; a hole without corners gets one at its sharpest vertex (n_c = 2),
+ *     so no separatrix can spiral round it.
+ *   measures: the domain's area and the target size in effect.
+ */
+cb_status cb_geometry_counts(const cb_geometry* g, int32_t* loops, int32_t* features,
+                             int32_t* corners, int32_t* metric_samples);
+cb_status cb_geometry_loop(const cb_geometry* g, int32_t loop, const double** xy, int32_t* n);
+cb_status cb_geometry_feature(const cb_geometry* g, int32_t feature, const double** xy, int32_t* n);
+cb_status cb_geometry_corner(const cb_geometry* g, int32_t corner, int32_t* loop, int32_t* vertex,
+                             double* angle_deg, int32_t* n_c);
+cb_status cb_geometry_measures(const cb_geometry* g, double* area, double* target_size);
+
+/*
+ * Writes a validated geometry as format v1 text into the arena: *text (NUL-terminated)
+ * and *length. Parsing that text gives the same geometry, bit for bit.
+ */
+cb_status cb_geometry_write(const cb_geometry* g, const char** text, size_t* length);
+
+/* ---------------------------------------------------------------- results -- */
+
+typedef struct cb_result cb_result;
+
+/*
+ * Runs the pipeline on g (validating it first if needed) up to options->until, and
+ * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
+ * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
+ * result; in this version that is every stage after CB_STAGE_GEOMETRY.
+ * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE,
+ * CB_ERR_CANCELLED, CB_ERR_LIMIT.
+ */
+cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out);
+
+/* The last stage the result completed (CB_STAGE_*). */
+cb_status cb_result_stage(const cb_result* r, int32_t* stage);
+
+/* The geometry the result was computed from. */
+cb_status cb_result_geometry(const cb_result* r, const cb_geometry** g);
+
+/*
+ * The JSON report of the run (see the README: keys are added, never renamed) as
+ * NUL-terminated text in the arena. It includes "memory.arena_peak_bytes" as of
+ * this call.
+ */
+cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
+
+/* An SVG picture of the last stage completed, as NUL-terminated text in the arena. */
+cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CROSSBLOCK_H */

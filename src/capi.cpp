@@ -1,0 +1,606 @@
+// The C ABI of crossblock.h: the only file that sees cb_* types. Every exception stops here.
+#include "crossblock.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+#include "core/arena.hpp"
+#include "core/failure.hpp"
+#include "core/version.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/limits.hpp"
+#include "geometry/parse.hpp"
+#include "io/report.hpp"
+#include "io/svg.hpp"
+
+using namespace crossblock;
+
+static_assert(CB_OK == int32_t(Status::ok) && CB_ERR_USAGE == int32_t(Status::usage) &&
+                  CB_ERR_PARSE == int32_t(Status::parse) &&
+                  CB_ERR_GEOMETRY == int32_t(Status::geometry) &&
+                  CB_ERR_NOMEM == int32_t(Status::nomem) && CB_ERR_LIMIT == int32_t(Status::limit) &&
+                  CB_ERR_IO == int32_t(Status::io) &&
+                  CB_ERR_NOT_IMPLEMENTED == int32_t(Status::not_implemented) &&
+                  CB_ERR_STAGE == int32_t(Status::stage) &&
+                  CB_ERR_CANCELLED == int32_t(Status::cancelled) &&
+                  CB_ERR_INTERNAL == int32_t(Status::internal),
+              "crossblock.h status codes must match core/status.hpp");
+static_assert(CB_VERSION_NUMBER == kVersionNumber, "crossblock.h version must match core/version.hpp");
+static_assert(CB_MAX_LINE_LENGTH == kMaxLineLength && CB_MAX_INPUT_VERTICES == kMaxInputVertices &&
+                  CB_MAX_METRIC_SAMPLES == kMaxMetricSamples,
+              "crossblock.h limits must match geometry/limits.hpp");
+static_assert(sizeof(Vec2) == 2 * sizeof(double), "points are handed out as n x 2 doubles");
+
+struct cb_context {
+    cb_context(AllocateFn a, ReleaseFn r, void* user) : arena(a, r, user, 0), release(r), user(user) {}
+    cb_context(void* buffer, std::size_t size) : arena(buffer, size), fixed(true) {}
+
+    Arena arena;
+    bool fixed = false;
+    ReleaseFn release = nullptr;
+    void* user = nullptr;
+    char errmsg[Failure::kMessageCapacity] = {};
+    SourceLocation error_where;
+};
+
+static_assert(sizeof(cb_context) + alignof(std::max_align_t) <= CB_CONTEXT_OVERHEAD,
+              "CB_CONTEXT_OVERHEAD must cover the context");
+
+struct cb_geometry {
+    cb_geometry(cb_context* c) : ctx(c), domain(&c->arena) {}
+    cb_context* ctx;
+    Domain domain;
+};
+
+struct cb_result {
+    cb_context* ctx;
+    cb_geometry* geometry;
+    int32_t stage;
+    double total_ms;
+    double target_size, w1, w2;  // the geometry's, or the options' overrides
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void clear_error(cb_context* ctx) {
+    ctx->errmsg[0] = '\0';
+    ctx->error_where = SourceLocation{};
+}
+
+cb_status set_error(cb_context* ctx, Status status, SourceLocation where, const char* message) {
+    std::snprintf(ctx->errmsg, sizeof ctx->errmsg, "%s", message);
+    ctx->error_where = where;
+    return int32_t(status);
+}
+
+// Runs body, turning every exception into a status and a message on ctx.
+template <class Body>
+cb_status guarded(cb_context* ctx, Body&& body) {
+    clear_error(ctx);
+    try {
+        body();
+        return CB_OK;
+    } catch (const Failure& f) {
+        return set_error(ctx, f.status(), f.where(), f.message());
+    } catch (const std::bad_alloc&) {
+        char message[Failure::kMessageCapacity];
+        std::snprintf(message, sizeof message,
+                      "out of memory: a request of %zu bytes failed with %zu bytes of the arena in "
+                      "use and %zu reserved",
+                      ctx->arena.failed_request(), ctx->arena.used(), ctx->arena.reserved());
+        return set_error(ctx, Status::nomem, {}, message);
+    } catch (...) {
+        return set_error(ctx, Status::internal, {}, "internal error: unexpected exception");
+    }
+}
+
+cb_status usage(cb_context* ctx, const char* message) {
+    if (!ctx) return CB_ERR_USAGE;
+    return set_error(ctx, Status::usage, {}, message);
+}
+
+template <class T>
+T* arena_new(cb_context* ctx) {
+    void* p = ctx->arena.allocate(sizeof(T), alignof(T));
+    return new (p) T(ctx);
+}
+
+bool ends_with(const char* s, const char* suffix) {
+    std::size_t n = std::strlen(s), k = std::strlen(suffix);
+    if (k > n) return false;
+    for (std::size_t i = 0; i < k; ++i) {
+        char c = s[n - k + i];
+        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+        if (c != suffix[i]) return false;
+    }
+    return true;
+}
+
+cb_geometry* parse_into_new(cb_context* ctx, const char* text, std::size_t length,
+                            const char* name, int32_t format) {
+    Clock::time_point start = Clock::now();
+    cb_geometry* g = arena_new<cb_geometry>(ctx);
+    g->domain.name = name ? name : "input";
+    if (format == CB_FORMAT_AUTO) format = ends_with(g->domain.name.c_str(), ".poly") ? CB_FORMAT_POLY
+                                                                                    : CB_FORMAT_CBG;
+    if (format == CB_FORMAT_POLY)
+        parse_poly(g->domain, text, length);
+    else
+        parse_cbg(g->domain, text, length);
+    validate_domain(g->domain);
+    g->domain.parse_ms = ms_since(start);
+    return g;
+}
+
+// Renders text into the arena and hands out a view of it.
+template <class Draw>
+cb_status render(cb_context* ctx, const char** text, size_t* length, const char* null_text,
+                 Draw&& draw) {
+    if (!text) return usage(ctx, null_text);
+    *text = nullptr;
+    std::pmr::string* out = nullptr;
+    cb_status s = guarded(ctx, [&] {
+        void* p = ctx->arena.allocate(sizeof(std::pmr::string), alignof(std::pmr::string));
+        out = new (p) std::pmr::string(&ctx->arena);
+        draw(*out);
+    });
+    if (s != CB_OK) return s;
+    *text = out->c_str();
+    if (length) *length = out->size();
+    return CB_OK;
+}
+
+const Domain* validated(const cb_geometry* g) {
+    return g && g->domain.validated ? &g->domain : nullptr;
+}
+
+}  // namespace
+
+// Each definition takes C linkage from its declaration in crossblock.h.
+
+int32_t cb_version_number(void) { return kVersionNumber; }
+const char* cb_version_string(void) { return kVersionString; }
+const char* cb_status_string(cb_status code) {
+    if (code < CB_OK || code > CB_ERR_INTERNAL) return "unknown status";
+    return status_string(Status(code));
+}
+
+/* ------------------------------------------------------------- context -- */
+
+cb_status cb_context_create(cb_alloc_fn alloc, cb_free_fn free_fn, void* user, cb_context** out) {
+    if (!out) return CB_ERR_USAGE;
+    *out = nullptr;
+    if ((alloc == nullptr) != (free_fn == nullptr)) return CB_ERR_USAGE;
+    void* memory = alloc ? alloc(user, sizeof(cb_context), alignof(cb_context))
+                         : std::aligned_alloc(alignof(cb_context), sizeof(cb_context));
+    if (!memory) return CB_ERR_NOMEM;
+    *out = new (memory) cb_context(alloc, free_fn, user);
+    return CB_OK;
+}
+
+cb_status cb_context_create_fixed(void* buffer, size_t size, cb_context** out) {
+    if (!out) return CB_ERR_USAGE;
+    *out = nullptr;
+    if (!buffer) return CB_ERR_USAGE;
+    auto base = reinterpret_cast<std::uintptr_t>(buffer);
+    std::uintptr_t at = (base + alignof(cb_context) - 1) & ~std::uintptr_t(alignof(cb_context) - 1);
+    std::size_t header = std::size_t(at - base) + sizeof(cb_context);
+    if (size < header) return CB_ERR_NOMEM;
+    auto* bytes = reinterpret_cast<unsigned char*>(at);
+    *out = new (bytes) cb_context(bytes + sizeof(cb_context), size - header);
+    return CB_OK;
+}
+
+void cb_context_destroy(cb_context* ctx) {
+    if (!ctx) return;
+    bool fixed = ctx->fixed;
+    ReleaseFn release = ctx->release;
+    void* user = ctx->user;
+    ctx->~cb_context();  // gives back the arena's chunks
+    if (fixed) return;
+    if (release)
+        release(user, ctx, sizeof(cb_context));
+    else
+        std::free(ctx);
+}
+
+cb_status cb_context_reset(cb_context* ctx) {
+    if (!ctx) return CB_ERR_USAGE;
+    ctx->arena.reset();
+    clear_error(ctx);
+    return CB_OK;
+}
+
+cb_status cb_context_set_memory_limit(cb_context* ctx, size_t max_bytes) {
+    if (!ctx) return CB_ERR_USAGE;
+    clear_error(ctx);
+    ctx->arena.set_limit(max_bytes);
+    return CB_OK;
+}
+
+cb_status cb_context_memory(const cb_context* ctx, size_t* used, size_t* peak, size_t* reserved,
+                            size_t* failed_request) {
+    if (!ctx) return CB_ERR_USAGE;
+    if (used) *used = ctx->arena.used();
+    if (peak) *peak = ctx->arena.peak();
+    if (reserved) *reserved = ctx->arena.reserved();
+    if (failed_request) *failed_request = ctx->arena.failed_request();
+    return CB_OK;
+}
+
+const char* cb_context_errmsg(const cb_context* ctx) { return ctx ? ctx->errmsg : ""; }
+
+cb_status cb_context_error_location(const cb_context* ctx, int32_t* line, int32_t* column,
+                                    int64_t* offset) {
+    if (!ctx) return CB_ERR_USAGE;
+    if (line) *line = ctx->error_where.line;
+    if (column) *column = ctx->error_where.column;
+    if (offset) *offset = ctx->error_where.offset;
+    return CB_OK;
+}
+
+/* ------------------------------------------------------------- options -- */
+
+cb_status cb_options_init(cb_options* options, size_t struct_size) {
+    if (!options || struct_size < sizeof(size_t)) return CB_ERR_USAGE;
+    cb_options defaults;
+    defaults.struct_size = struct_size < sizeof(cb_options) ? struct_size : sizeof(cb_options);
+    defaults.until = CB_STAGE_MESH;
+    defaults.smooth_iterations = 3;
+    defaults.size = 0;
+    defaults.w1 = -1;
+    defaults.w2 = -1;
+    defaults.min_angle_deg = 28;
+    defaults.max_vertices = 50000000;
+    defaults.progress = nullptr;
+    defaults.progress_user = nullptr;
+    // A caller compiled against a shorter struct gets only what it knows of.
+    std::memcpy(options, &defaults, defaults.struct_size);
+    return CB_OK;
+}
+
+/* ------------------------------------------------------------ geometry -- */
+
+cb_status cb_geometry_parse(cb_context* ctx, const char* text, size_t length, const char* name,
+                            int32_t format, cb_geometry** out) {
+    if (out) *out = nullptr;  // NULL on every failure, the NULL-argument ones included
+    if (!ctx || !out) return usage(ctx, "cb_geometry_parse: ctx and out must not be NULL");
+    if (!text && length > 0) return usage(ctx, "cb_geometry_parse: text is NULL");
+    if (format < CB_FORMAT_AUTO || format > CB_FORMAT_POLY)
+        return usage(ctx, "cb_geometry_parse: unknown format");
+    cb_geometry* g = nullptr;
+    cb_status s = guarded(ctx, [&] { g = parse_into_new(ctx, text ? text : "", length, name, format); });
+    if (s == CB_OK) *out = g;
+    return s;
+}
+
+cb_status cb_geometry_load(cb_context* ctx, const char* path, cb_geometry** out) {
+    if (out) *out = nullptr;
+    if (!ctx || !out || !path) return usage(ctx, "cb_geometry_load: ctx, path and out must not be NULL");
+    clear_error(ctx);
+    char message[Failure::kMessageCapacity];
+    if (ends_with(path, ".obj") || ends_with(path, ".off") || ends_with(path, ".stl")) {
+        std::snprintf(message, sizeof message,
+                      "%s: error: triangulated surface input is not implemented in this version",
+                      path);
+        return set_error(ctx, Status::not_implemented, {}, message);
+    }
+    if (!ends_with(path, ".cbg") && !ends_with(path, ".poly")) {
+        std::snprintf(message, sizeof message,
+                      "%s: error: unknown file type (expected .cbg or .poly)", path);
+        return usage(ctx, message);
+    }
+    std::FILE* file = std::fopen(path, "rb");
+    if (!file) {
+        std::snprintf(message, sizeof message, "%s: error: cannot open: %s", path, std::strerror(errno));
+        return set_error(ctx, Status::io, {}, message);
+    }
+    cb_geometry* g = nullptr;
+    cb_status s = guarded(ctx, [&] {
+        std::pmr::string text(&ctx->arena);
+        char chunk[16384];
+        std::size_t got;
+        while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) text.append(chunk, got);
+        if (std::ferror(file)) {
+            std::snprintf(message, sizeof message, "%s: error: read failed", path);
+            throw Failure(Status::io, {}, message);
+        }
+        g = parse_into_new(ctx, text.data(), text.size(), path, CB_FORMAT_AUTO);
+    });
+    std::fclose(file);
+    if (s == CB_OK) *out = g;
+    return s;
+}
+
+cb_status cb_geometry_create(cb_context* ctx, cb_geometry** out) {
+    if (out) *out = nullptr;
+    if (!ctx || !out) return usage(ctx, "cb_geometry_create: ctx and out must not be NULL");
+    cb_geometry* g = nullptr;
+    cb_status s = guarded(ctx, [&] {
+        g = arena_new<cb_geometry>(ctx);
+        g->domain.name = "geometry";
+    });
+    if (s == CB_OK) *out = g;
+    return s;
+}
+
+namespace {
+
+// Common checks of the building calls: a built geometry becomes unvalidated again.
+template <class Body>
+cb_status build(cb_geometry* g, const char* what, Body&& body) {
+    if (!g) return CB_ERR_USAGE;
+    if (g->domain.from_text) {
+        char message[128];
+        std::snprintf(message, sizeof message, "%s: a parsed geometry cannot be changed", what);
+        return usage(g->ctx, message);
+    }
+    g->domain.validated = false;
+    return guarded(g->ctx, body);
+}
+
+int64_t vertex_count(const Domain& d) {
+    int64_t n = 0;
+    for (const Loop& l : d.loops) n += int64_t(l.points.size());
+    for (const Feature& f : d.features) n += int64_t(f.points.size());
+    return n;
+}
+
+void check_room(const Domain& d, int32_t n) {
+    if (vertex_count(d) + n > kMaxInputVertices)
+        throw Failure(Status::limit, {}, "geometry: error: more than CB_MAX_INPUT_VERTICES vertices");
+}
+
+}  // namespace
+
+cb_status cb_geometry_add_loop(cb_geometry* g, const double* xy, int32_t n, const int32_t* corners) {
+    if (g && (n < 0 || (!xy && n > 0))) return usage(g->ctx, "cb_geometry_add_loop: bad xy or n");
+    return build(g, "cb_geometry_add_loop", [&] {
+        check_room(g->domain, n);
+        auto* m = &g->ctx->arena;
+        g->domain.loops.emplace_back(m);
+        Loop& loop = g->domain.loops.back();
+        loop.points.reserve(std::size_t(n));
+        for (int32_t i = 0; i < n; ++i) {
+            loop.points.push_back({xy[2 * i], xy[2 * i + 1]});
+            loop.marked_corner.push_back(corners && corners[i] ? 1 : 0);
+            loop.where.push_back({});
+        }
+    });
+}
+
+cb_status cb_geometry_add_feature(cb_geometry* g, const double* xy, int32_t n) {
+    if (g && (n < 0 || (!xy && n > 0))) return usage(g->ctx, "cb_geometry_add_feature: bad xy or n");
+    return build(g, "cb_geometry_add_feature", [&] {
+        check_room(g->domain, n);
+        g->domain.features.emplace_back(&g->ctx->arena);
+        Feature& f = g->domain.features.back();
+        for (int32_t i = 0; i < n; ++i) {
+            f.points.push_back({xy[2 * i], xy[2 * i + 1]});
+            f.where.push_back({});
+        }
+    });
+}
+
+cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, double h2,
+                                 double angle_deg) {
+    return build(g, "cb_geometry_add_metric", [&] {
+        if (int64_t(g->domain.metric.size()) >= kMaxMetricSamples)
+            throw Failure(Status::limit, {}, "geometry: error: more than CB_MAX_METRIC_SAMPLES samples");
+        MetricSample s;
+        s.at = {x, y};
+        s.h1 = h1;
+        s.h2 = h2;
+        s.angle_deg = angle_deg;
+        g->domain.metric.push_back(s);
+    });
+}
+
+cb_status cb_geometry_set_size(cb_geometry* g, double size) {
+    if (g && !(size > 0)) return usage(g->ctx, "cb_geometry_set_size: the size must be > 0");
+    return build(g, "cb_geometry_set_size", [&] { g->domain.size = size; });
+}
+
+cb_status cb_geometry_set_weights(cb_geometry* g, double w1, double w2) {
+    if (g && !(w1 >= 0 && w2 >= 0)) return usage(g->ctx, "cb_geometry_set_weights: weights must be >= 0");
+    return build(g, "cb_geometry_set_weights", [&] {
+        g->domain.w1 = w1;
+        g->domain.w2 = w2;
+    });
+}
+
+cb_status cb_geometry_set_metric_fn(cb_geometry* g, cb_metric_fn fn, void* user) {
+    return build(g, "cb_geometry_set_metric_fn", [&] {
+        g->domain.metric_fn = fn;
+        g->domain.metric_user = user;
+    });
+}
+
+cb_status cb_geometry_validate(cb_geometry* g) {
+    if (!g) return CB_ERR_USAGE;
+    if (g->domain.validated) {
+        clear_error(g->ctx);
+        return CB_OK;
+    }
+    return guarded(g->ctx, [&] { validate_domain(g->domain); });
+}
+
+namespace {
+
+cb_status view_error(const cb_geometry* g, const char* message) {
+    return g ? usage(g->ctx, message) : CB_ERR_USAGE;
+}
+
+}  // namespace
+
+cb_status cb_geometry_counts(const cb_geometry* g, int32_t* loops, int32_t* features,
+                             int32_t* corners, int32_t* metric_samples) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_counts: the geometry is not validated");
+    clear_error(g->ctx);
+    if (loops) *loops = int32_t(d->loops.size());
+    if (features) *features = int32_t(d->features.size());
+    if (corners) *corners = int32_t(d->corners.size());
+    if (metric_samples) *metric_samples = int32_t(d->metric.size());
+    return CB_OK;
+}
+
+cb_status cb_geometry_loop(const cb_geometry* g, int32_t loop, const double** xy, int32_t* n) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_loop: the geometry is not validated");
+    if (loop < 0 || loop >= int32_t(d->loops.size()))
+        return view_error(g, "cb_geometry_loop: loop index out of range");
+    clear_error(g->ctx);
+    const Loop& l = d->loops[std::size_t(loop)];
+    if (xy) *xy = reinterpret_cast<const double*>(l.points.data());
+    if (n) *n = int32_t(l.points.size());
+    return CB_OK;
+}
+
+cb_status cb_geometry_feature(const cb_geometry* g, int32_t feature, const double** xy, int32_t* n) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_feature: the geometry is not validated");
+    if (feature < 0 || feature >= int32_t(d->features.size()))
+        return view_error(g, "cb_geometry_feature: feature index out of range");
+    clear_error(g->ctx);
+    const Feature& f = d->features[std::size_t(feature)];
+    if (xy) *xy = reinterpret_cast<const double*>(f.points.data());
+    if (n) *n = int32_t(f.points.size());
+    return CB_OK;
+}
+
+cb_status cb_geometry_corner(const cb_geometry* g, int32_t corner, int32_t* loop, int32_t* vertex,
+                             double* angle_deg, int32_t* n_c) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_corner: the geometry is not validated");
+    if (corner < 0 || corner >= int32_t(d->corners.size()))
+        return view_error(g, "cb_geometry_corner: corner index out of range");
+    clear_error(g->ctx);
+    const Corner& c = d->corners[std::size_t(corner)];
+    if (loop) *loop = c.loop;
+    if (vertex) *vertex = c.vertex;
+    if (angle_deg) *angle_deg = c.angle * 180 / 3.14159265358979323846;
+    if (n_c) *n_c = c.n;
+    return CB_OK;
+}
+
+cb_status cb_geometry_measures(const cb_geometry* g, double* area, double* target_size) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_measures: the geometry is not validated");
+    clear_error(g->ctx);
+    if (area) *area = d->area;
+    if (target_size) *target_size = d->target_size;
+    return CB_OK;
+}
+
+cb_status cb_geometry_write(const cb_geometry* g, const char** text, size_t* length) {
+    const Domain* d = validated(g);
+    if (!d) return view_error(g, "cb_geometry_write: the geometry is not validated");
+    return render(g->ctx, text, length, "cb_geometry_write: text is NULL",
+                  [&](std::pmr::string& out) { write_cbg(*d, out); });
+}
+
+/* ------------------------------------------------------------- results -- */
+
+namespace {
+
+const char* const kStageNames[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
+
+// Reads the fields a caller's (possibly older, shorter) options struct holds.
+cb_options effective_options(const cb_options* given) {
+    cb_options o;
+    cb_options_init(&o, sizeof o);
+    if (given) {
+        std::size_t n = given->struct_size < sizeof o ? given->struct_size : sizeof o;
+        std::memcpy(&o, given, n);
+        o.struct_size = sizeof o;
+    }
+    return o;
+}
+
+bool progress(const cb_options& o, int32_t stage, double fraction) {
+    return !o.progress || o.progress(o.progress_user, stage, fraction) == 0;
+}
+
+}  // namespace
+
+cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
+    if (out) *out = nullptr;
+    if (!ctx || !g || !out) return usage(ctx, "cb_decompose: ctx, g and out must not be NULL");
+    if (g->ctx != ctx) return usage(ctx, "cb_decompose: the geometry belongs to another context");
+    if (options && options->struct_size < sizeof(size_t))
+        return usage(ctx, "cb_decompose: options->struct_size is not set (call cb_options_init)");
+    cb_options o = effective_options(options);
+    if (o.until < CB_STAGE_GEOMETRY || o.until > CB_STAGE_MESH)
+        return usage(ctx, "cb_decompose: options->until is not a CB_STAGE_* value");
+    if (o.smooth_iterations < 0 || !(o.size >= 0) || !(o.min_angle_deg > 0 && o.min_angle_deg < 60) ||
+        o.max_vertices < 3)
+        return usage(ctx, "cb_decompose: an option is out of range");
+    Clock::time_point start = Clock::now();
+    cb_result* r = nullptr;
+    cb_status s = guarded(ctx, [&] {
+        Domain& d = g->domain;
+        if (!d.validated) validate_domain(d);
+        if (!progress(o, CB_STAGE_GEOMETRY, 1.0))
+            throw Failure(Status::cancelled, {}, "cancelled by the progress callback after geometry");
+        if (o.until > CB_STAGE_GEOMETRY) {
+            char message[Failure::kMessageCapacity];
+            std::snprintf(message, sizeof message,
+                          "the %s stage is not implemented in crossblock %s (stop at the geometry "
+                          "stage: until = CB_STAGE_GEOMETRY, or --until geometry)",
+                          kStageNames[CB_STAGE_TRIANGULATE], kVersionString);
+            throw Failure(Status::not_implemented, {}, message);
+        }
+        void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
+        r = new (p) cb_result{ctx, g, CB_STAGE_GEOMETRY, 0, o.size > 0 ? o.size : d.target_size,
+                              o.w1 >= 0 ? o.w1 : d.w1, o.w2 >= 0 ? o.w2 : d.w2};
+        r->total_ms = d.parse_ms + ms_since(start);
+    });
+    if (s == CB_OK) *out = r;
+    return s;
+}
+
+cb_status cb_result_stage(const cb_result* r, int32_t* stage) {
+    if (!r || !stage) return r ? usage(r->ctx, "cb_result_stage: stage is NULL") : CB_ERR_USAGE;
+    clear_error(r->ctx);
+    *stage = r->stage;
+    return CB_OK;
+}
+
+cb_status cb_result_geometry(const cb_result* r, const cb_geometry** g) {
+    if (!r || !g) return r ? usage(r->ctx, "cb_result_geometry: g is NULL") : CB_ERR_USAGE;
+    clear_error(r->ctx);
+    *g = r->geometry;
+    return CB_OK;
+}
+
+cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
+    if (!r) return CB_ERR_USAGE;
+    return render(r->ctx, json, length, "cb_result_report: json is NULL", [&](std::pmr::string& out) {
+        RunSummary run;
+        run.domain = &r->geometry->domain;
+        run.stage = r->stage;
+        run.total_ms = r->total_ms;
+        run.arena_peak_bytes = r->ctx->arena.peak();
+        run.target_size = r->target_size;
+        run.w1 = r->w1;
+        run.w2 = r->w2;
+        write_report(run, out);
+    });
+}
+
+cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
+    if (!r) return CB_ERR_USAGE;
+    return render(r->ctx, svg, length, "cb_result_svg: svg is NULL",
+                  [&](std::pmr::string& out) { write_geometry_svg(r->geometry->domain, out); });
+}
+

@@ -1,0 +1,12 @@
+// Documented input limits (mirrored as CB_MAX_* in crossblock.h): beyond them input is refused, not truncated.
+#pragma once
+#include <cstdint>
+
+namespace crossblock {
+
+constexpr int32_t kMaxLineLength = 4096;          // bytes, newline excluded
+constexpr int64_t kMaxInputVertices = 4000000;    // loop and feature points together, circles included
+constexpr int64_t kMaxMetricSamples = 1000000;
+constexpr int32_t kMinCirclePoints = 32;          // a circle without a count gets max(32, 2*pi*r/size)
+
+}  // namespace crossblock

@@ -1,0 +1,33 @@
+// The target metric of a domain (paper §4.1, design §6): sizes h1, h2 and the direction of h1 anywhere.
+#pragma once
+#include "geometry/domain.hpp"
+
+namespace crossblock {
+
+struct MetricValue {
+    double h1 = 0, h2 = 0;  // target sizes along angle and across it
+    double angle = 0;       // direction of h1, radians, meaningful modulo pi
+};
+
+// Evaluates the domain's metric: the caller's callback if set, else the samples
+// interpolated, else uniform and isotropic at the target size. Interpolation is Shepard's
+// inverse-square-distance weighting of log h1, log h2 and of the doubled angle (so that
+// directions a half-turn apart agree); it reproduces every sample at its own point.
+class Metric {
+public:
+    // size_override > 0 replaces the domain's target size (an option of cb_decompose).
+    Metric(const Domain& domain, double size_override = 0);
+
+    // Throws Failure(Status::stage) if the callback fails or returns sizes that are not > 0.
+    MetricValue at(Vec2 p) const;
+    // The isotropic size a triangulator should aim for: the smaller of h1 and h2.
+    double size_at(Vec2 p) const;
+    bool uniform() const { return !domain_.metric_fn && domain_.metric.empty(); }
+    double uniform_size() const { return size_; }
+
+private:
+    const Domain& domain_;
+    double size_;
+};
+
+}  // namespace crossblock

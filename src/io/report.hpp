@@ -1,0 +1,23 @@
+// The JSON report of a run (design §7): a contract whose keys are added, never renamed.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory_resource>
+#include <string>
+
+#include "geometry/domain.hpp"
+
+namespace crossblock {
+
+// What a run produced so far; a stage that did not run has no key in the report.
+struct RunSummary {
+    const Domain* domain = nullptr;
+    int32_t stage = 0;         // last stage completed
+    double total_ms = 0;       // parse included
+    std::size_t arena_peak_bytes = 0;
+    double target_size = 0, w1 = 0, w2 = 0;  // in effect: the domain's or the options'
+};
+
+void write_report(const RunSummary& run, std::pmr::string& out);
+
+}  // namespace crossblock

@@ -1,0 +1,185 @@
+#!/bin/sh
+# The crossblock command (design §7): exit codes, messages, output files and the report.
+# Usage: sh tests/cli/cli_test.sh build/crossblock   (from the repository root)
+set -u
+
+CLI=${1:-build/crossblock}
+EXAMPLES=examples/geometries
+case $CLI in
+/*) ;;
+*) CLI=$(pwd)/$CLI ;;  # absolute, since some checks run from another folder
+esac
+if [ ! -x "$CLI" ]; then
+    echo "cli: $CLI is not an executable" >&2
+    echo "cli: 0 passed, 1 failed"
+    exit 1
+fi
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/cli_test.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT HUP INT TERM
+
+passed=0
+failed=0
+OUT=$TMP/stdout
+ERR=$TMP/stderr
+
+pass() { passed=$((passed + 1)); }
+fail() {
+    failed=$((failed + 1))
+    echo "cli: FAILED: $*" >&2
+    if [ -s "$ERR" ]; then sed 's/^/    stderr: /' "$ERR" | head -5 >&2; fi
+}
+
+# check WHAT CONDITION...: the condition is a command; pass if it succeeds.
+check() {
+    what=$1
+    shift
+    if "$@"; then pass; else fail "$what"; fi
+}
+
+# run EXPECTED_EXIT WHAT CLI-ARGS...: runs the CLI, stdout and stderr kept in $OUT and $ERR.
+run() {
+    expect=$1
+    what=$2
+    shift 2
+    "$CLI" "$@" >"$OUT" 2>"$ERR"
+    rc=$?
+    if [ "$rc" -eq "$expect" ]; then pass; else fail "$what: exit $rc, expected $expect"; fi
+}
+
+has() { grep -q -- "$2" "$1"; }             # has FILE TEXT: a line of FILE contains TEXT
+lacks() { ! grep -q -- "$2" "$1"; }
+first_bytes_are() { [ "$(dd if="$1" bs=1 count="${#2}" 2>/dev/null)" = "$2" ]; }
+same_text() { [ -n "$1" ] && [ "$1" = "$2" ]; }
+empty_dir() { [ ! -d "$1" ] || [ -z "$(ls -A "$1")" ]; }
+
+# A JSON check where a validator is at hand; a report must parse, whatever its content.
+json_ok() {
+    if command -v python3 >/dev/null 2>&1; then
+        python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$1" 2>/dev/null
+    else
+        first_bytes_are "$1" "{"
+    fi
+}
+
+# The value of "status" in a one-line report (enough for messages without quotes).
+status_of() { sed -n 's/.*"status": "\([^"]*\)".*/\1/p' "$1"; }
+
+# --- informational options --------------------------------------------------------------
+
+run 0 "--version" --version
+check "--version names the version" grep -q '^crossblock [0-9][0-9]*\.[0-9][0-9]*\.[0-9][0-9]*$' "$OUT"
+run 0 "--help" --help
+check "--help prints the usage on stdout" has "$OUT" "usage: crossblock"
+check "--help lists the exit codes" has "$OUT" "exit: 0 ok, 1 usage, 2 bad input"
+run 0 "-h" -h
+
+# --- usage errors: exit 1 -----------------------------------------------------------------
+
+run 1 "no input"
+check "no input is explained" has "$ERR" "no INPUT"
+run 1 "unknown option" --frobnicate "$EXAMPLES/square.cbg"
+check "the unknown option is named" has "$ERR" "frobnicate"
+run 1 "two inputs" "$EXAMPLES/square.cbg" "$EXAMPLES/disk.cbg"
+run 1 "unknown stage" --until everything "$EXAMPLES/square.cbg"
+run 1 "--size without a number" --size
+run 1 "--size not a number" --size big "$EXAMPLES/square.cbg"
+run 1 "--size <= 0" --size -1 "$EXAMPLES/square.cbg"
+run 1 "--smooth not whole" --smooth 1.5 "$EXAMPLES/square.cbg"
+run 1 "--until geometry --msh" --until geometry --msh -o "$TMP/msh" "$EXAMPLES/square.cbg"
+check "--msh after geometry is explained" has "$ERR" "need a stage after geometry"
+check "--msh refused: nothing written" empty_dir "$TMP/msh"
+run 1 "--until geometry --vtk" --until geometry --vtk "$EXAMPLES/square.cbg"
+run 1 "--until geometry --plot3d" --until geometry --plot3d "$EXAMPLES/square.cbg"
+printf 'crossblock 1\nrect 0 0 1 1\n' >"$TMP/square.txt"
+run 1 "unknown input type" --until geometry "$TMP/square.txt"
+check "the unknown type is named" has "$ERR" "square.txt"
+
+# --- bad input: exit 2 --------------------------------------------------------------------
+
+run 2 "missing file" --until geometry "$TMP/no_such_file.cbg"
+check "the missing file is named" has "$ERR" "$TMP/no_such_file.cbg: error: "
+
+printf 'crossblock 1\nloop\n  p 0 zz\nend\n' >"$TMP/bad.cbg"
+run 2 "syntax error" --until geometry --svg -o "$TMP/out_bad" "$TMP/bad.cbg"
+check "syntax error message is FILE:LINE:COL: error:" has "$ERR" "^$TMP/bad.cbg:3:7: error: "
+check "syntax error: no SVG, no folder" empty_dir "$TMP/out_bad"
+check "syntax error: nothing on stdout" test ! -s "$OUT"
+
+printf 'crossblock 1\nrect 0 0 2 2\nrect 1 1 3 3\n' >"$TMP/crossing.cbg"
+run 2 "crossing loops" --until geometry --svg -o "$TMP/out_crossing" "$TMP/crossing.cbg"
+check "geometry error message is FILE:LINE:COL: error:" grep -q "^$TMP/crossing.cbg:[0-9][0-9]*:[0-9][0-9]*: error: " "$ERR"
+check "geometry error: no output files" empty_dir "$TMP/out_crossing"
+
+printf '' >"$TMP/empty.cbg"
+run 2 "empty file" --until geometry "$TMP/empty.cbg"
+check "empty file message" has "$ERR" "$TMP/empty.cbg:1:1: error: "
+
+printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 9\n0\n' >"$TMP/bad.poly"
+run 2 "bad .poly" --until geometry "$TMP/bad.poly"
+check "bad .poly message names file and line" grep -q "^$TMP/bad.poly:[0-9][0-9]*:[0-9][0-9]*: error: " "$ERR"
+
+# --- success: exit 0 ----------------------------------------------------------------------
+
+for name in square disk lshape square_hole naca0012 feature; do
+    dir=$TMP/out_$name
+    run 0 "$name --until geometry" --until geometry --svg --report "$TMP/$name.json" -o "$dir" \
+        "$EXAMPLES/$name.cbg"
+    check "$name: SVG written" test -s "$dir/$name.svg"
+    check "$name: SVG starts with <svg" first_bytes_are "$dir/$name.svg" "<svg"
+    check "$name: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name: report written" test -s "$TMP/$name.json"
+    check "$name: report is JSON" json_ok "$TMP/$name.json"
+    check "$name: report status ok" has "$TMP/$name.json" '"status": "ok"'
+    check "$name: report names the input" has "$TMP/$name.json" "\"input\": \"$EXAMPLES/$name.cbg\""
+    check "$name: report has the arena peak" has "$TMP/$name.json" '"arena_peak_bytes": [1-9]'
+    check "$name: report has the version" has "$TMP/$name.json" "\"crossblock_version\": \"$("$CLI" --version | cut -d' ' -f2)\""
+    check "$name: nothing on stdout" test ! -s "$OUT"
+done
+
+# A .poly input, and the default output folder (.) taken from where the command runs.
+printf '8 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 1\n6 3 1\n7 3 3\n8 1 3\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 2 2\n' \
+    >"$TMP/hole.poly"
+mkdir "$TMP/here"
+(cd "$TMP/here" && "$CLI" --until geometry --svg --quiet "$TMP/hole.poly" >"$OUT" 2>"$ERR")
+rc=$?
+if [ "$rc" -eq 0 ]; then pass; else fail ".poly --until geometry: exit $rc"; fi
+check ".poly: SVG named after the input, in ." first_bytes_are "$TMP/here/hole.svg" "<svg"
+check "--quiet: nothing on stderr" test ! -s "$ERR"
+
+# --report - : the JSON goes to stdout, and only it.
+run 0 "--report -" --until geometry --quiet --report - "$EXAMPLES/square_hole.cbg"
+check "--report - prints JSON on stdout" first_bytes_are "$OUT" "{"
+check "--report - is JSON" json_ok "$OUT"
+check "--report - status ok" has "$OUT" '"status": "ok"'
+check "--report - holes" has "$OUT" '"holes": 1'
+check "--report -: nothing on stderr with --quiet" test ! -s "$ERR"
+
+# Options reach the library: the report shows the overrides.
+run 0 "--size --w1 --w2" --until geometry --size 0.125 --w1 3 --w2 4 --report - "$EXAMPLES/square.cbg"
+check "--size in the report" has "$OUT" '"target_size": 0.125'
+check "--w1 in the report" has "$OUT" '"w1": 3'
+check "--w2 in the report" has "$OUT" '"w2": 4'
+
+# --- a stage that does not exist yet: exit 3 ----------------------------------------------
+
+run 3 "default until (mesh)" --report "$TMP/mesh.json" "$EXAMPLES/square.cbg"
+check "mesh: 'not implemented' on stderr" has "$ERR" "not implemented"
+check "mesh: failure report written" test -s "$TMP/mesh.json"
+check "mesh: failure report is JSON" json_ok "$TMP/mesh.json"
+check "mesh: failure report names the input" has "$TMP/mesh.json" "\"input\": \"$EXAMPLES/square.cbg\""
+check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": "ok"'
+status=$(status_of "$TMP/mesh.json")
+message=$(head -n 1 "$ERR")
+check "mesh: failure status holds the message" same_text "$status" "$message"
+run 3 "--until triangulate" --until triangulate "$EXAMPLES/square.cbg"
+check "triangulate: names the stage" has "$ERR" "triangulate"
+run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
+check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
+run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
+check "--report - on failure prints the failure report" has "$OUT" '"status": "the triangulate stage is not implemented'
+run 3 "surface input" --until geometry "$TMP/wing.obj"
+check "surface input: not implemented" has "$ERR" "not implemented"
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,1513 @@
+// The C API as a caller sees it (crossblock.h, design §3, §4, §7): statuses, memory, errors, views.
+#include "crossblock.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace {
+
+const char* const kExamples[] = {"square.cbg", "disk.cbg", "lshape.cbg",
+                                 "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
+
+const char kSquare[] = "crossblock 1\nloop\n  p 0 0\n  p 1 0\n  p 1 1\n  p 0 1\nend\n";
+
+// Triangle's .poly: a 4 x 4 square with a 2 x 2 square hole, the hole marked by a point.
+const char kPolyWithHole[] =
+    "# square with a square hole\n"
+    "8 2 0 0\n"
+    "1 0 0\n2 4 0\n3 4 4\n4 0 4\n"
+    "5 1 1\n6 3 1\n7 3 3\n8 1 3\n"
+    "8 0\n"
+    "1 1 2\n2 2 3\n3 3 4\n4 4 1\n"
+    "5 5 6\n6 6 7\n7 7 8\n8 8 5\n"
+    "1\n"
+    "1 2 2\n";
+
+std::string example_path(const char* name) { return std::string("examples/geometries/") + name; }
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    REQUIRE_MESSAGE(in.good(), "cannot read " << path << " (run the tests from the repository root)");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+    return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// A context that destroys itself, so a failed REQUIRE does not leak it.
+struct Context {
+    cb_context* ctx = nullptr;
+    Context() { REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK); }
+    explicit Context(cb_context* c) : ctx(c) {}
+    ~Context() { cb_context_destroy(ctx); }
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+    operator cb_context*() const { return ctx; }
+};
+
+cb_geometry* parse_ok(cb_context* ctx, const std::string& text, const char* name = "test.cbg",
+                      int32_t format = CB_FORMAT_AUTO) {
+    cb_geometry* g = nullptr;
+    cb_status s = cb_geometry_parse(ctx, text.data(), text.size(), name, format, &g);
+    INFO("message: " << cb_context_errmsg(ctx));
+    REQUIRE(s == CB_OK);
+    REQUIRE(g != nullptr);
+    return g;
+}
+
+std::string errmsg(cb_context* ctx) { return cb_context_errmsg(ctx); }
+
+// ------------------------------------------------------------------------------------------
+// Everything a validated geometry shows through its views, to compare geometries bit for bit.
+struct View {
+    int32_t loops = 0, features = 0, corners = 0, metric = 0;
+    std::vector<std::vector<double>> loop_xy, feature_xy;
+    std::vector<std::vector<double>> corner_data;  // loop, vertex, angle, n_c
+    double area = 0, target_size = 0;
+
+    bool operator==(const View& o) const {
+        auto same = [](const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+            if (a.size() != b.size()) return false;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                if (a[i].size() != b[i].size() ||
+                    (!a[i].empty() && std::memcmp(a[i].data(), b[i].data(), a[i].size() * sizeof(double)) != 0))
+                    return false;
+            return true;
+        };
+        return loops == o.loops && features == o.features && corners == o.corners && metric == o.metric &&
+               same(loop_xy, o.loop_xy) && same(feature_xy, o.feature_xy) &&
+               same(corner_data, o.corner_data) && std::memcmp(&area, &o.area, sizeof area) == 0 &&
+               std::memcmp(&target_size, &o.target_size, sizeof target_size) == 0;
+    }
+};
+
+View view_of(const cb_geometry* g) {
+    View v;
+    REQUIRE(cb_geometry_counts(g, &v.loops, &v.features, &v.corners, &v.metric) == CB_OK);
+    for (int32_t i = 0; i < v.loops; ++i) {
+        const double* xy = nullptr;
+        int32_t n = 0;
+        REQUIRE(cb_geometry_loop(g, i, &xy, &n) == CB_OK);
+        REQUIRE(n >= 3);
+        v.loop_xy.emplace_back(xy, xy + 2 * n);
+    }
+    for (int32_t i = 0; i < v.features; ++i) {
+        const double* xy = nullptr;
+        int32_t n = 0;
+        REQUIRE(cb_geometry_feature(g, i, &xy, &n) == CB_OK);
+        v.feature_xy.emplace_back(xy, xy + 2 * n);
+    }
+    for (int32_t i = 0; i < v.corners; ++i) {
+        int32_t loop = -1, vertex = -1, nc = -1;
+        double angle = 0;
+        REQUIRE(cb_geometry_corner(g, i, &loop, &vertex, &angle, &nc) == CB_OK);
+        v.corner_data.push_back({double(loop), double(vertex), angle, double(nc)});
+    }
+    REQUIRE(cb_geometry_measures(g, &v.area, &v.target_size) == CB_OK);
+    return v;
+}
+
+double signed_area(const std::vector<double>& xy) {
+    double sum = 0;
+    std::size_t n = xy.size() / 2;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t j = (i + 1) % n;
+        sum += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    return 0.5 * sum;
+}
+
+// ------------------------------------------------------------------------------------------
+// A small strict JSON reader (RFC 8259): it accepts only well-formed text and flattens it
+// into "a.b.c" -> scalar, so tests can ask for keys without trusting the writer.
+class Json {
+public:
+    explicit Json(std::string text) : s_(std::move(text)) {}
+
+    bool parse() {
+        pos_ = 0;
+        values_.clear();
+        skip();
+        if (!value("", 0)) return false;
+        skip();
+        return pos_ == s_.size();
+    }
+
+    bool has(const std::string& path) const { return values_.count(path) != 0; }
+    std::string get(const std::string& path) const {
+        auto it = values_.find(path);
+        return it == values_.end() ? std::string("<missing>") : it->second;
+    }
+    const std::map<std::string, std::string>& values() const { return values_; }
+
+private:
+    static constexpr int kMaxDepth = 64;
+
+    void skip() {
+        while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
+            ++pos_;
+    }
+    bool eat(char c) {
+        skip();
+        if (pos_ < s_.size() && s_[pos_] == c) {
+            ++pos_;
+            return true;
+        }
+        return false;
+    }
+    bool value(const std::string& path, int depth) {
+        if (depth > kMaxDepth) return false;
+        skip();
+        if (pos_ >= s_.size()) return false;
+        char c = s_[pos_];
+        if (c == '{') return object(path, depth);
+        if (c == '[') return array(path, depth);
+        if (c == '"') {
+            std::string text;
+            if (!string(&text)) return false;
+            values_[path] = text;  // objects' keys are unique, checked in object()
+            return true;
+        }
+        for (const char* word : {"true", "false", "null"}) {
+            std::size_t n = std::strlen(word);
+            if (s_.compare(pos_, n, word) == 0) {
+                pos_ += n;
+                values_[path] = word;
+                return true;
+            }
+        }
+        return number(path);
+    }
+    bool object(const std::string& path, int depth) {
+        ++pos_;  // '{'
+        values_[path + "{}"] = "object";
+        std::set<std::string> keys;
+        if (eat('}')) return true;
+        do {
+            skip();
+            std::string key;
+            if (pos_ >= s_.size() || s_[pos_] != '"' || !string(&key)) return false;
+            if (!keys.insert(key).second) return false;  // a duplicate key is ambiguous
+            if (!eat(':')) return false;
+            if (!value(path.empty() ? key : path + "." + key, depth + 1)) return false;
+        } while (eat(','));
+        return eat('}');
+    }
+    bool array(const std::string& path, int depth) {
+        ++pos_;  // '['
+        values_[path + "[]"] = "array";
+        if (eat(']')) return true;
+        int index = 0;
+        do {
+            if (!value(path + "[" + std::to_string(index++) + "]", depth + 1)) return false;
+        } while (eat(','));
+        return eat(']');
+    }
+    bool string(std::string* out) {
+        ++pos_;  // '"'
+        while (pos_ < s_.size()) {
+            unsigned char c = static_cast<unsigned char>(s_[pos_++]);
+            if (c == '"') return true;
+            if (c < 0x20) return false;  // control characters must be escaped
+            if (c != '\\') {
+                *out += char(c);
+                continue;
+            }
+            if (pos_ >= s_.size()) return false;
+            char e = s_[pos_++];
+            switch (e) {
+            case '"': *out += '"'; break;
+            case '\\': *out += '\\'; break;
+            case '/': *out += '/'; break;
+            case 'b': *out += '\b'; break;
+            case 'f': *out += '\f'; break;
+            case 'n': *out += '\n'; break;
+            case 'r': *out += '\r'; break;
+            case 't': *out += '\t'; break;
+            case 'u': {
+                if (pos_ + 4 > s_.size()) return false;
+                unsigned code = 0;
+                for (int i = 0; i < 4; ++i) {
+                    char h = s_[pos_++];
+                    code *= 16;
+                    if (h >= '0' && h <= '9') code += unsigned(h - '0');
+                    else if (h >= 'a' && h <= 'f') code += unsigned(h - 'a' + 10);
+                    else if (h >= 'A' && h <= 'F') code += unsigned(h - 'A' + 10);
+                    else return false;
+                }
+                if (code >= 0x80) return false;  // the report only escapes control bytes
+                *out += char(code);
+                break;
+            }
+            default: return false;
+            }
+        }
+        return false;
+    }
+    bool number(const std::string& path) {
+        std::size_t start = pos_;
+        if (pos_ < s_.size() && s_[pos_] == '-') ++pos_;
+        if (pos_ >= s_.size()) return false;
+        if (s_[pos_] == '0') {
+            ++pos_;
+        } else if (s_[pos_] >= '1' && s_[pos_] <= '9') {
+            while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+        } else {
+            return false;
+        }
+        if (pos_ < s_.size() && s_[pos_] == '.') {
+            ++pos_;
+            if (pos_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[pos_]))) return false;
+            while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+        }
+        if (pos_ < s_.size() && (s_[pos_] == 'e' || s_[pos_] == 'E')) {
+            ++pos_;
+            if (pos_ < s_.size() && (s_[pos_] == '+' || s_[pos_] == '-')) ++pos_;
+            if (pos_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[pos_]))) return false;
+            while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+        }
+        values_[path] = s_.substr(start, pos_ - start);
+        return true;
+    }
+
+    std::string s_;
+    std::size_t pos_ = 0;
+    std::map<std::string, std::string> values_;
+};
+
+// The report of a decomposition until the geometry stage, as text.
+std::string report_of(cb_context* ctx, cb_geometry* g) {
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_GEOMETRY;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    const char* json = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_report(r, &json, &length) == CB_OK);
+    REQUIRE(json != nullptr);
+    CHECK(std::strlen(json) == length);
+    return std::string(json, length);
+}
+
+// The report's values without the timings, which differ from run to run.
+std::map<std::string, std::string> untimed(const std::string& report) {
+    Json j(report);
+    REQUIRE(j.parse());
+    std::map<std::string, std::string> out;
+    for (const auto& kv : j.values())
+        if (!starts_with(kv.first, "timings_ms")) out.insert(kv);
+    return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// A caller allocator that counts and checks what the library takes and gives back.
+struct Counter {
+    std::size_t allocs = 0, frees = 0, live_bytes = 0, peak_live = 0;
+    std::size_t fail_after = std::numeric_limits<std::size_t>::max();
+    bool bad = false;  // a free of an unknown block, a wrong size, a bad alignment
+    std::map<void*, std::size_t> live;
+
+    static void* alloc(void* user, size_t size, size_t align) {
+        auto* c = static_cast<Counter*>(user);
+        if (align == 0 || (align & (align - 1)) != 0) c->bad = true;
+        if (c->allocs >= c->fail_after) return nullptr;
+        if (size > (std::size_t(1) << 40)) return nullptr;  // as malloc would; ASan would abort
+        void* p = std::aligned_alloc(align, (size + align - 1) / align * align);
+        if (!p) return nullptr;
+        ++c->allocs;
+        c->live[p] = size;
+        c->live_bytes += size;
+        c->peak_live = std::max(c->peak_live, c->live_bytes);
+        return p;
+    }
+    static void release(void* user, void* p, size_t size) {
+        auto* c = static_cast<Counter*>(user);
+        auto it = c->live.find(p);
+        if (it == c->live.end() || it->second != size) {
+            c->bad = true;
+        } else {
+            c->live_bytes -= size;
+            c->live.erase(it);
+        }
+        ++c->frees;
+        std::free(p);
+    }
+};
+
+}  // namespace
+
+// ==========================================================================================
+
+TEST_CASE("capi: the version macros agree with the library linked") {
+    CHECK(cb_version_number() == CB_VERSION_NUMBER);
+    CHECK(CB_VERSION_NUMBER == CB_VERSION_MAJOR * 10000 + CB_VERSION_MINOR * 100 + CB_VERSION_PATCH);
+    REQUIRE(cb_version_string() != nullptr);
+    CHECK(std::string(cb_version_string()) == CB_VERSION_STRING);
+    std::string expected = std::to_string(CB_VERSION_MAJOR) + "." + std::to_string(CB_VERSION_MINOR) +
+                           "." + std::to_string(CB_VERSION_PATCH);
+    CHECK(std::string(cb_version_string()) == expected);
+}
+
+TEST_CASE("capi: every status code has its own non-empty description") {
+    const cb_status codes[] = {CB_OK, CB_ERR_USAGE, CB_ERR_PARSE, CB_ERR_GEOMETRY,
+                               CB_ERR_NOMEM, CB_ERR_LIMIT, CB_ERR_IO, CB_ERR_NOT_IMPLEMENTED,
+                               CB_ERR_STAGE, CB_ERR_CANCELLED, CB_ERR_INTERNAL};
+    // Appended, never renumbered: the values are 0..10 in this order.
+    for (std::size_t i = 0; i < std::size(codes); ++i) CHECK(codes[i] == cb_status(i));
+    std::set<std::string> seen;
+    for (cb_status c : codes) {
+        const char* s = cb_status_string(c);
+        REQUIRE(s != nullptr);
+        CHECK(std::strlen(s) > 0);
+        CHECK(seen.insert(s).second);
+    }
+    // Unknown codes still give text, never NULL, and none of the known ones.
+    for (cb_status c : {-1, 11, 12, 1000, std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max()}) {
+        const char* s = cb_status_string(c);
+        REQUIRE(s != nullptr);
+        CHECK(std::strlen(s) > 0);
+        CHECK(seen.count(s) == 0);
+    }
+    CHECK(std::string(cb_status_string(CB_ERR_NOMEM)) == "out of memory");
+}
+
+TEST_CASE("capi: NULL handles and pointers are CB_ERR_USAGE, never a crash") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, kSquare);
+    cb_result* r = nullptr;
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_GEOMETRY;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    const double xy[] = {0, 0, 1, 0, 0, 1};
+    const char* text = "x";
+    size_t length = 7;
+    int32_t i32 = 0;
+    const double* cxy = nullptr;
+    double d = 0;
+    unsigned char buffer[4096];
+
+    // Destroying nothing is nothing.
+    cb_context_destroy(nullptr);
+
+    cb_context* made = reinterpret_cast<cb_context*>(&buffer);  // a sentinel that must become NULL
+    CHECK(cb_context_create(nullptr, nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_context_create(&Counter::alloc, nullptr, nullptr, &made) == CB_ERR_USAGE);
+    CHECK(made == nullptr);
+    made = reinterpret_cast<cb_context*>(&buffer);
+    CHECK(cb_context_create(nullptr, &Counter::release, nullptr, &made) == CB_ERR_USAGE);
+    CHECK(made == nullptr);
+    made = reinterpret_cast<cb_context*>(&buffer);
+    CHECK(cb_context_create_fixed(nullptr, sizeof buffer, &made) == CB_ERR_USAGE);
+    CHECK(made == nullptr);
+    CHECK(cb_context_create_fixed(buffer, sizeof buffer, nullptr) == CB_ERR_USAGE);
+
+    CHECK(cb_context_reset(nullptr) == CB_ERR_USAGE);
+    CHECK(cb_context_set_memory_limit(nullptr, 100) == CB_ERR_USAGE);
+    CHECK(cb_context_memory(nullptr, nullptr, nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_context_memory(ctx, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    REQUIRE(cb_context_errmsg(nullptr) != nullptr);
+    CHECK(std::string(cb_context_errmsg(nullptr)).empty());
+    CHECK(cb_context_error_location(nullptr, &i32, &i32, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_context_error_location(ctx, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_options_init(nullptr, sizeof(cb_options)) == CB_ERR_USAGE);
+
+    // Calls with a context leave a message there; the out pointer is cleared.
+    cb_geometry* out = g;
+    CHECK(cb_geometry_parse(nullptr, kSquare, sizeof kSquare - 1, "a", CB_FORMAT_AUTO, &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);  // "out pointers are set to NULL" on every failure
+    CHECK(cb_geometry_parse(ctx, kSquare, sizeof kSquare - 1, "a", CB_FORMAT_AUTO, nullptr) == CB_ERR_USAGE);
+    CHECK_FALSE(errmsg(ctx).empty());
+    out = g;
+    CHECK(cb_geometry_parse(ctx, nullptr, 10, "a", CB_FORMAT_AUTO, &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);
+    CHECK_FALSE(errmsg(ctx).empty());
+    out = g;
+    CHECK(cb_geometry_parse(ctx, kSquare, sizeof kSquare - 1, "a", 99, &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);
+    CHECK(cb_geometry_parse(ctx, kSquare, sizeof kSquare - 1, "a", -1, &out) == CB_ERR_USAGE);
+    // NULL text of length 0 is an empty input: a parse error, not a crash.
+    CHECK(cb_geometry_parse(ctx, nullptr, 0, nullptr, CB_FORMAT_AUTO, &out) == CB_ERR_PARSE);
+    CHECK(starts_with(errmsg(ctx), "input:"));  // NULL name means "input"
+
+    out = g;
+    CHECK(cb_geometry_load(nullptr, "examples/geometries/square.cbg", &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);
+    out = g;
+    CHECK(cb_geometry_load(ctx, nullptr, &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);
+    CHECK(cb_geometry_load(ctx, "examples/geometries/square.cbg", nullptr) == CB_ERR_USAGE);
+    out = g;
+    CHECK(cb_geometry_create(nullptr, &out) == CB_ERR_USAGE);
+    CHECK(out == nullptr);
+    CHECK(cb_geometry_create(ctx, nullptr) == CB_ERR_USAGE);
+
+    CHECK(cb_geometry_add_loop(nullptr, xy, 3, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_add_feature(nullptr, xy, 2) == CB_ERR_USAGE);
+    CHECK(cb_geometry_add_metric(nullptr, 0, 0, 1, 1, 0) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_size(nullptr, 1) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_weights(nullptr, 1, 1) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_metric_fn(nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_validate(nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_counts(nullptr, &i32, &i32, &i32, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_loop(nullptr, 0, &cxy, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_feature(nullptr, 0, &cxy, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_corner(nullptr, 0, &i32, &i32, &d, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_measures(nullptr, &d, &d) == CB_ERR_USAGE);
+    CHECK(cb_geometry_write(nullptr, &text, &length) == CB_ERR_USAGE);
+    text = "x";
+    CHECK(cb_geometry_write(g, nullptr, &length) == CB_ERR_USAGE);
+
+    // Any out pointer of a view may be NULL.
+    CHECK(cb_geometry_counts(g, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_geometry_loop(g, 0, nullptr, nullptr) == CB_OK);
+    CHECK(cb_geometry_corner(g, 0, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_geometry_measures(g, nullptr, nullptr) == CB_OK);
+    CHECK(cb_geometry_write(g, &text, nullptr) == CB_OK);
+
+    // Indices out of range.
+    CHECK(cb_geometry_loop(g, 1, &cxy, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_loop(g, -1, &cxy, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_feature(g, 0, &cxy, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_corner(g, 4, &i32, &i32, &d, &i32) == CB_ERR_USAGE);
+    CHECK(cb_geometry_corner(g, -1, &i32, &i32, &d, &i32) == CB_ERR_USAGE);
+    CHECK(contains(errmsg(ctx), "out of range"));
+
+    cb_result* rout = r;
+    CHECK(cb_decompose(nullptr, g, &o, &rout) == CB_ERR_USAGE);
+    CHECK(rout == nullptr);
+    rout = r;
+    CHECK(cb_decompose(ctx, nullptr, &o, &rout) == CB_ERR_USAGE);
+    CHECK(rout == nullptr);
+    CHECK(cb_decompose(ctx, g, &o, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_result_stage(nullptr, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_stage(r, nullptr) == CB_ERR_USAGE);
+    const cb_geometry* cg = nullptr;
+    CHECK(cb_result_geometry(nullptr, &cg) == CB_ERR_USAGE);
+    CHECK(cb_result_geometry(r, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_result_report(nullptr, &text, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_report(r, nullptr, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_svg(nullptr, &text, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_svg(r, nullptr, &length) == CB_ERR_USAGE);
+
+    // After all that the context still works.
+    CHECK(cb_geometry_validate(g) == CB_OK);
+    CHECK(report_of(ctx, g).size() > 10);
+}
+
+TEST_CASE("capi: a fixed buffer too small for the context is CB_ERR_NOMEM") {
+    alignas(64) static unsigned char buffer[CB_CONTEXT_OVERHEAD + 64];
+    // The smallest size that holds a context, at two alignments of the buffer start.
+    for (std::size_t shift : {std::size_t(0), std::size_t(1), std::size_t(3)}) {
+        CAPTURE(shift);
+        std::size_t smallest = 0;
+        for (std::size_t size = 0; size <= CB_CONTEXT_OVERHEAD; ++size) {
+            cb_context* ctx = reinterpret_cast<cb_context*>(buffer);
+            cb_status s = cb_context_create_fixed(buffer + shift, size, &ctx);
+            if (s == CB_OK) {
+                REQUIRE(ctx != nullptr);
+                cb_context_destroy(ctx);
+                if (smallest == 0) smallest = size;
+            } else {
+                CHECK(s == CB_ERR_NOMEM);
+                CHECK(ctx == nullptr);
+                // Sizes only grow from failure to success: no size above a success fails.
+                CHECK(smallest == 0);
+            }
+        }
+        CHECK(smallest > 0);
+        CHECK(smallest <= CB_CONTEXT_OVERHEAD);  // the documented overhead covers the context
+    }
+}
+
+TEST_CASE("capi: out of memory in a fixed buffer, then recovery by reset") {
+    std::string naca = read_text(example_path("naca0012.cbg"));
+
+    // How much each parse needs, measured in a context with room to spare.
+    std::size_t square_peak = 0, naca_peak = 0;
+    {
+        Context big;
+        parse_ok(big, kSquare, "square.cbg");
+        REQUIRE(cb_context_memory(big, nullptr, &square_peak, nullptr, nullptr) == CB_OK);
+        REQUIRE(cb_context_reset(big) == CB_OK);
+        std::size_t used = 1;
+        REQUIRE(cb_context_memory(big, &used, nullptr, nullptr, nullptr) == CB_OK);
+        CHECK(used == 0);
+        Context fresh;
+        parse_ok(fresh, naca, "naca0012.cbg");
+        REQUIRE(cb_context_memory(fresh, nullptr, &naca_peak, nullptr, nullptr) == CB_OK);
+    }
+    INFO("arena peak: square " << square_peak << " bytes, naca0012 " << naca_peak << " bytes");
+    REQUIRE(square_peak > 0);
+    REQUIRE(square_peak * 2 < naca_peak);  // else the buffer below cannot tell them apart
+
+    // Room for the context and the square, not for the aerofoil.
+    std::size_t size = CB_CONTEXT_OVERHEAD + square_peak * 2;
+    auto buffer = std::make_unique<unsigned char[]>(size);
+    cb_context* raw = nullptr;
+    REQUIRE(cb_context_create_fixed(buffer.get(), size, &raw) == CB_OK);
+    Context ctx(raw);
+
+    cb_geometry* g = reinterpret_cast<cb_geometry*>(buffer.get());
+    cb_status s = cb_geometry_parse(ctx, naca.data(), naca.size(), "naca0012.cbg", CB_FORMAT_AUTO, &g);
+    CHECK(s == CB_ERR_NOMEM);
+    CHECK(g == nullptr);
+    std::size_t used = 0, peak = 0, reserved = 0, failed = 0;
+    REQUIRE(cb_context_memory(ctx, &used, &peak, &reserved, &failed) == CB_OK);
+    CHECK(failed > 0);
+    CHECK(reserved <= size);
+    CHECK(used <= reserved);
+    std::string message = errmsg(ctx);
+    CHECK(contains(message, "out of memory"));
+    CHECK(contains(message, std::to_string(failed) + " bytes"));  // the request that failed
+
+    // Reset is how the context recovers: the square then parses in the same buffer.
+    REQUIRE(cb_context_reset(ctx) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    REQUIRE(cb_context_memory(ctx, &used, nullptr, nullptr, &failed) == CB_OK);
+    CHECK(used == 0);
+    CHECK(failed == 0);
+    cb_geometry* square = parse_ok(ctx, kSquare, "square.cbg");
+    int32_t loops = 0;
+    CHECK(cb_geometry_counts(square, &loops, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(loops == 1);
+    CHECK(starts_with(report_of(ctx, square), "{"));
+}
+
+TEST_CASE("capi: growing the fixed buffer, CB_ERR_NOMEM is clean at every size until success") {
+    for (const char* name : {"naca0012.cbg", "square_hole.cbg"}) {
+        CAPTURE(std::string(name));
+        std::string text = read_text(example_path(name));
+        View expected;
+        {
+            Context big;
+            expected = view_of(parse_ok(big, text, name));
+        }
+        std::size_t success = 0;
+        int failures = 0;
+        for (std::size_t size = 2048; size < (std::size_t(1) << 22) && success == 0; size += 16) {
+            // A buffer of exactly this size on the heap, so AddressSanitizer sees any byte
+            // written past its end.
+            std::unique_ptr<unsigned char[]> buffer(new unsigned char[size]);
+            cb_context* ctx = nullptr;
+            cb_status s = cb_context_create_fixed(buffer.get(), size, &ctx);
+            if (s != CB_OK) {
+                CHECK(s == CB_ERR_NOMEM);
+                continue;
+            }
+            cb_geometry* g = nullptr;
+            s = cb_geometry_parse(ctx, text.data(), text.size(), name, CB_FORMAT_AUTO, &g);
+            if (s == CB_OK) {
+                success = size;
+                // It parsed, and to the same geometry as with plenty of memory.
+                CHECK(view_of(g) == expected);
+                // The report and the text writer need a little more; NOMEM there is clean too.
+                const char* out = nullptr;
+                cb_status w = cb_geometry_write(g, &out, nullptr);
+                CHECK((w == CB_OK || w == CB_ERR_NOMEM));
+                if (w == CB_ERR_NOMEM) CHECK(out == nullptr);
+            } else {
+                ++failures;
+                INFO("size " << size << ": " << errmsg(ctx));
+                CHECK(s == CB_ERR_NOMEM);
+                CHECK(g == nullptr);
+                std::size_t failed = 0;
+                CHECK(cb_context_memory(ctx, nullptr, nullptr, nullptr, &failed) == CB_OK);
+                CHECK(failed > 0);
+                CHECK(contains(errmsg(ctx), std::to_string(failed) + " bytes"));
+                // And it recovers: after a reset the arena is empty again.
+                CHECK(cb_context_reset(ctx) == CB_OK);
+                std::size_t used = 1;
+                CHECK(cb_context_memory(ctx, &used, nullptr, nullptr, &failed) == CB_OK);
+                CHECK(used == 0);
+                CHECK(failed == 0);
+            }
+            cb_context_destroy(ctx);
+        }
+        INFO(std::string(name) << ": parses from a fixed buffer of " << success << " bytes, after "
+                               << failures << " clean CB_ERR_NOMEM");
+        CHECK(success > 0);
+        CHECK(failures > 0);
+        // Any larger buffer succeeds too: the arena's demands do not depend on luck.
+        for (std::size_t size = success; size < success + 4096; size += 509) {
+            std::unique_ptr<unsigned char[]> buffer(new unsigned char[size]);
+            cb_context* ctx = nullptr;
+            REQUIRE(cb_context_create_fixed(buffer.get(), size, &ctx) == CB_OK);
+            cb_geometry* g = nullptr;
+            CHECK(cb_geometry_parse(ctx, text.data(), text.size(), name, CB_FORMAT_AUTO, &g) == CB_OK);
+            cb_context_destroy(ctx);
+        }
+    }
+}
+
+TEST_CASE("capi: caller allocator callbacks get every byte back") {
+    Counter counter;
+    {
+        cb_context* raw = nullptr;
+        REQUIRE(cb_context_create(&Counter::alloc, &Counter::release, &counter, &raw) == CB_OK);
+        Context ctx(raw);
+        // The context itself came from the callbacks.
+        CHECK(counter.allocs == 1);
+        for (const char* name : kExamples) {
+            cb_geometry* g = parse_ok(ctx, read_text(example_path(name)), name);
+            CHECK(starts_with(report_of(ctx, g), "{"));
+            std::size_t reserved = 0;
+            REQUIRE(cb_context_memory(ctx, nullptr, nullptr, &reserved, nullptr) == CB_OK);
+            // The arena holds all the callbacks lent, minus the context's own block.
+            CHECK(reserved <= counter.live_bytes);
+            CHECK(reserved > 0);
+        }
+        CHECK(counter.allocs >= 2);
+        CHECK(counter.frees + counter.live.size() == counter.allocs);
+        REQUIRE(cb_context_reset(ctx) == CB_OK);
+        CHECK(counter.live.size() == 2);  // the context and the one chunk kept
+    }
+    CHECK(counter.allocs == counter.frees);
+    CHECK(counter.live_bytes == 0);
+    CHECK(counter.live.empty());
+    CHECK_FALSE(counter.bad);
+}
+
+TEST_CASE("capi: a caller allocator that runs dry gives CB_ERR_NOMEM, then recovers") {
+    Counter counter;
+    counter.fail_after = 0;
+    cb_context* raw = reinterpret_cast<cb_context*>(&counter);
+    CHECK(cb_context_create(&Counter::alloc, &Counter::release, &counter, &raw) == CB_ERR_NOMEM);
+    CHECK(raw == nullptr);
+
+    counter.fail_after = 1;  // the context only: the arena gets no chunk
+    REQUIRE(cb_context_create(&Counter::alloc, &Counter::release, &counter, &raw) == CB_OK);
+    {
+        Context ctx(raw);
+        cb_geometry* g = nullptr;
+        CHECK(cb_geometry_parse(ctx, kSquare, sizeof kSquare - 1, "s.cbg", CB_FORMAT_AUTO, &g) == CB_ERR_NOMEM);
+        CHECK(g == nullptr);
+        CHECK(contains(errmsg(ctx), "out of memory"));
+        counter.fail_after = std::numeric_limits<std::size_t>::max();
+        REQUIRE(cb_context_reset(ctx) == CB_OK);
+        parse_ok(ctx, kSquare, "s.cbg");
+    }
+    CHECK(counter.allocs == counter.frees);
+    CHECK_FALSE(counter.bad);
+}
+
+TEST_CASE("capi: cb_context_set_memory_limit gives CB_ERR_NOMEM, lifting it recovers") {
+    std::string naca = read_text(example_path("naca0012.cbg"));
+    std::size_t naca_peak = 0;
+    {
+        Context measure;
+        parse_ok(measure, naca, "naca0012.cbg");
+        REQUIRE(cb_context_memory(measure, nullptr, &naca_peak, nullptr, nullptr) == CB_OK);
+    }
+    Counter counter;
+    {
+        cb_context* raw = nullptr;
+        REQUIRE(cb_context_create(&Counter::alloc, &Counter::release, &counter, &raw) == CB_OK);
+        Context ctx(raw);
+        // Limits below what the parse needs: none of them may be overstepped.
+        for (std::size_t limit : {std::size_t(512), std::size_t(4096), naca_peak / 2, naca_peak - 1}) {
+            CAPTURE(limit);
+            REQUIRE(cb_context_set_memory_limit(ctx, limit) == CB_OK);
+            cb_geometry* g = nullptr;
+            CHECK(cb_geometry_parse(ctx, naca.data(), naca.size(), "naca0012.cbg", CB_FORMAT_AUTO, &g) ==
+                  CB_ERR_NOMEM);
+            std::size_t reserved = 0, failed = 0;
+            REQUIRE(cb_context_memory(ctx, nullptr, nullptr, &reserved, &failed) == CB_OK);
+            CHECK(reserved <= limit);
+            CHECK(failed > 0);
+            CHECK(contains(errmsg(ctx), std::to_string(failed) + " bytes"));
+            REQUIRE(cb_context_reset(ctx) == CB_OK);
+        }
+        REQUIRE(cb_context_set_memory_limit(ctx, 0) == CB_OK);
+        parse_ok(ctx, naca, "naca0012.cbg");
+    }
+    CHECK(counter.allocs == counter.frees);
+    CHECK_FALSE(counter.bad);
+}
+
+TEST_CASE("capi: the message is cleared by the next successful call") {
+    Context ctx;
+    const char bad[] = "crossblock 1\nbogus\n";
+    cb_geometry* g = nullptr;
+    CHECK(cb_geometry_parse(ctx, bad, sizeof bad - 1, "bad.cbg", CB_FORMAT_AUTO, &g) == CB_ERR_PARSE);
+    CHECK_FALSE(errmsg(ctx).empty());
+    // Asking about the error does not clear it.
+    std::size_t used = 0;
+    CHECK(cb_context_memory(ctx, &used, nullptr, nullptr, nullptr) == CB_OK);
+    int32_t line = 0;
+    CHECK(cb_context_error_location(ctx, &line, nullptr, nullptr) == CB_OK);
+    CHECK(line == 2);
+    CHECK_FALSE(errmsg(ctx).empty());
+
+    g = parse_ok(ctx, kSquare);
+    CHECK(errmsg(ctx).empty());
+    int32_t column = -5;
+    int64_t offset = -5;
+    CHECK(cb_context_error_location(ctx, &line, &column, &offset) == CB_OK);
+    CHECK(line == 0);
+    CHECK(column == 0);
+    CHECK(offset == -1);
+
+    // Any successful call clears it, views included.
+    for (int k = 0; k < 4; ++k) {
+        CHECK(cb_geometry_parse(ctx, bad, sizeof bad - 1, "bad.cbg", CB_FORMAT_AUTO, nullptr) == CB_ERR_USAGE);
+        REQUIRE_FALSE(errmsg(ctx).empty());
+        cb_status s = k == 0   ? cb_geometry_counts(g, nullptr, nullptr, nullptr, nullptr)
+                      : k == 1 ? cb_geometry_loop(g, 0, nullptr, nullptr)
+                      : k == 2 ? cb_context_set_memory_limit(ctx, 0)
+                               : cb_geometry_validate(g);
+        CHECK(s == CB_OK);
+        CHECK(errmsg(ctx).empty());
+    }
+}
+
+TEST_CASE("capi: a parse error's line, column and offset point at the offending byte") {
+    struct Case {
+        const char* text;
+        const char* token;  // the bytes the error must point at (their first occurrence)
+        cb_status status;
+        int32_t line, column;
+    };
+    const Case cases[] = {
+        {"crossblock 1\nloop\n  p 0 zz\nend\n", "zz", CB_ERR_PARSE, 3, 7},
+        {"crossblock 1\nbogus 1 2\n", "bogus", CB_ERR_PARSE, 2, 1},
+        {"crossblock 1\nrect 0 0 1 1\nend\n", "end", CB_ERR_PARSE, 3, 1},
+        {"crossblock 1\nrect 0 0 1 1 7\n", "7", CB_ERR_PARSE, 2, 14},
+        {"# a comment\n\ncrossblock   2\n", "2", CB_ERR_PARSE, 3, 14},
+        {"crossblock 1\r\nloop\r\n  p 1 2 x\r\nend\r\n", "x", CB_ERR_PARSE, 3, 9},
+        {"crossblock 1\nrect 0 0\x01 1 1\n", "\x01", CB_ERR_PARSE, 2, 9},
+        {"crossblock 1\nsize  -1\nrect 0 0 1 1\n", "-1", CB_ERR_GEOMETRY, 2, 7},
+        {"crossblock 1\n\tcircle 0 0\t-0.5\n", "-0.5", CB_ERR_GEOMETRY, 2, 13},
+        {"crossblock 1\nloop\n  p 0 0\n  p 1e999 0\n", "1e999", CB_ERR_PARSE, 4, 5},
+        {"crossblock 1\nloop\n  p 0 0\n  p 1 0\n  c 0 1\n  p 0 0\nend\n", "p 0 0\nend", CB_ERR_GEOMETRY, 6, 3},
+        {"loop\n", "loop", CB_ERR_PARSE, 1, 1},
+    };
+    Context ctx;
+    for (const Case& c : cases) {
+        std::string text = c.text;
+        CAPTURE(text);
+        std::size_t at = text.find(c.token);
+        REQUIRE(at != std::string::npos);
+        cb_geometry* g = nullptr;
+        cb_status s = cb_geometry_parse(ctx, text.data(), text.size(), "where.cbg", CB_FORMAT_CBG, &g);
+        std::string message = errmsg(ctx);
+        CAPTURE(message);
+        CHECK(s == c.status);
+        CHECK(g == nullptr);
+        int32_t line = 0, column = 0;
+        int64_t offset = -1;
+        REQUIRE(cb_context_error_location(ctx, &line, &column, &offset) == CB_OK);
+        CHECK(line == c.line);
+        CHECK(column == c.column);
+        CHECK(offset == int64_t(at));
+        // The three agree with each other, whatever the case says.
+        REQUIRE(offset >= 0);
+        REQUIRE(offset <= int64_t(text.size()));
+        int32_t lines = 1;
+        std::size_t line_start = 0;
+        for (std::size_t i = 0; i < std::size_t(offset); ++i)
+            if (text[i] == '\n') {
+                ++lines;
+                line_start = i + 1;
+            }
+        CHECK(line == lines);
+        CHECK(column == int32_t(std::size_t(offset) - line_start + 1));
+        // And the message says the same place.
+        CHECK(starts_with(message, "where.cbg:" + std::to_string(c.line) + ":" + std::to_string(c.column) +
+                                       ": error: "));
+    }
+}
+
+TEST_CASE("capi: cb_options_init fills the struct the caller knows, and no more") {
+    cb_options o;
+    std::memset(&o, 0x5a, sizeof o);
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    CHECK(o.struct_size == sizeof(cb_options));
+    CHECK(o.until == CB_STAGE_MESH);
+    CHECK(o.smooth_iterations == 3);
+    CHECK(o.size == 0);
+    CHECK(o.w1 == -1);
+    CHECK(o.w2 == -1);
+    CHECK(o.min_angle_deg == 28);
+    CHECK(o.max_vertices == 50000000);
+    CHECK((o.progress == nullptr));  // parenthesised: doctest cannot print a function pointer
+    CHECK(o.progress_user == nullptr);
+
+    // Every possible struct size, older (shorter) and newer (longer) than this header's.
+    constexpr std::size_t kSlack = 32;
+    constexpr unsigned char kUntouched = 0xab;
+    alignas(cb_options) unsigned char raw[sizeof(cb_options) + kSlack];
+    cb_options full;
+    REQUIRE(cb_options_init(&full, sizeof full) == CB_OK);
+    for (std::size_t size = 0; size <= sizeof raw; ++size) {
+        CAPTURE(size);
+        std::memset(raw, kUntouched, sizeof raw);
+        auto* opts = reinterpret_cast<cb_options*>(raw);
+        cb_status s = cb_options_init(opts, size);
+        std::size_t written = std::min(size, sizeof(cb_options));
+        if (size < sizeof(size_t)) {
+            CHECK(s == CB_ERR_USAGE);
+            written = 0;
+        } else {
+            REQUIRE(s == CB_OK);
+            CHECK(opts->struct_size == written);
+            // The known prefix holds the defaults (struct_size aside), byte for byte.
+            CHECK(std::memcmp(raw + sizeof(size_t), reinterpret_cast<unsigned char*>(&full) + sizeof(size_t),
+                              written - sizeof(size_t)) == 0);
+        }
+        bool untouched = true;
+        for (std::size_t i = written; i < sizeof raw; ++i) untouched = untouched && raw[i] == kUntouched;
+        CHECK(untouched);
+    }
+}
+
+TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, kSquare);
+    // An "old" caller knowing only struct_size and until; what follows is garbage that would
+    // be refused (smooth_iterations < 0) if the library read it.
+    cb_options o;
+    std::memset(&o, 0xff, sizeof o);
+    o.until = CB_STAGE_GEOMETRY;
+    o.struct_size = offsetof(cb_options, until) + sizeof(int32_t);
+    cb_result* r = nullptr;
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    CHECK(r != nullptr);
+
+    // The whole struct with the same garbage is refused, proving the garbage matters.
+    o.struct_size = sizeof o;
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_USAGE);
+    CHECK(r == nullptr);
+
+    // No struct_size at all.
+    o.struct_size = 0;
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_USAGE);
+
+    // Bad values are refused with a message, before anything runs.
+    cb_options good;
+    REQUIRE(cb_options_init(&good, sizeof good) == CB_OK);
+    good.until = CB_STAGE_GEOMETRY;
+    for (int k = 0; k < 6; ++k) {
+        cb_options bad = good;
+        if (k == 0) bad.until = -1;
+        if (k == 1) bad.until = CB_STAGE_MESH + 1;
+        if (k == 2) bad.smooth_iterations = -1;
+        if (k == 3) bad.min_angle_deg = 0;
+        if (k == 4) bad.max_vertices = 2;
+        if (k == 5) bad.size = std::nan("");
+        CAPTURE(k);
+        CHECK(cb_decompose(ctx, g, &bad, &r) == CB_ERR_USAGE);
+        CHECK_FALSE(errmsg(ctx).empty());
+    }
+    // NULL options are the defaults, which ask for the mesh: not implemented yet.
+    CHECK(cb_decompose(ctx, g, nullptr, &r) == CB_ERR_NOT_IMPLEMENTED);
+}
+
+TEST_CASE("capi: decompose until geometry gives a geometry-stage result and a well-formed report") {
+    Context ctx;
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        std::string path = example_path(name);
+        cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_GEOMETRY;
+        cb_result* r = nullptr;
+        REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+        REQUIRE(r != nullptr);
+        int32_t stage = -1;
+        CHECK(cb_result_stage(r, &stage) == CB_OK);
+        CHECK(stage == CB_STAGE_GEOMETRY);
+        const cb_geometry* back = nullptr;
+        CHECK(cb_result_geometry(r, &back) == CB_OK);
+        CHECK(back == g);
+
+        const char* json = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_result_report(r, &json, &length) == CB_OK);
+        REQUIRE(json != nullptr);
+        CHECK(std::strlen(json) == length);
+        Json j(json);
+        REQUIRE_MESSAGE(j.parse(), json);
+        for (const char* key : {"crossblock_version", "status", "input", "geometry{}", "geometry.loops",
+                                "geometry.holes", "geometry.features", "geometry.corners",
+                                "geometry.area", "timings_ms.parse", "timings_ms.total",
+                                "memory.arena_peak_bytes"})
+            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+        // Stages that did not run leave their keys out (design §7).
+        for (const char* key : {"triangulation{}", "field{}", "layout{}", "divisions{}", "mesh{}"})
+            CHECK_MESSAGE(!j.has(key), key << " present in " << json);
+        CHECK(j.get("crossblock_version") == cb_version_string());
+        CHECK(j.get("status") == "ok");
+        CHECK(j.get("input") == path);
+
+        View v = view_of(g);
+        CHECK(j.get("geometry.loops") == std::to_string(v.loops));
+        CHECK(j.get("geometry.holes") == std::to_string(v.loops - 1));
+        CHECK(j.get("geometry.features") == std::to_string(v.features));
+        CHECK(j.get("geometry.corners") == std::to_string(v.corners));
+        CHECK(std::strtod(j.get("geometry.area").c_str(), nullptr) == v.area);
+        std::size_t peak = 0;
+        REQUIRE(cb_context_memory(ctx, nullptr, &peak, nullptr, nullptr) == CB_OK);
+        long long reported = std::atoll(j.get("memory.arena_peak_bytes").c_str());
+        CHECK(reported > 0);
+        CHECK(std::size_t(reported) <= peak);  // as of the call; the report itself came after
+        CHECK(std::strtod(j.get("timings_ms.parse").c_str(), nullptr) >= 0);
+
+        // The SVG of the same result.
+        const char* svg = nullptr;
+        REQUIRE(cb_result_svg(r, &svg, &length) == CB_OK);
+        std::string picture(svg, length);
+        CHECK(std::strlen(svg) == length);
+        CHECK(starts_with(picture, "<svg"));
+        CHECK(contains(picture, "</svg>"));
+    }
+}
+
+TEST_CASE("capi: the JSON checker of these tests rejects what is not JSON") {
+    // The checks above are only as strong as the checker; it must be able to say no.
+    for (const char* bad : {"", "{", "{\"a\": 1,}", "{\"a\" 1}", "{\"a\": 01}", "{\"a\": 1.}",
+                            "{\"a\": .5}", "{\"a\": \"x\ty\"}", "{\"a\": 1} x", "{\"a\": tru}",
+                            "{\"a\": 1, \"a\": 2}", "[1, 2", "{\"a\": \"\\q\"}", "{\"a\": NaN}",
+                            "{\"a\": inf}", "{a: 1}", "{\"a\": -}", "{\"a\": 1e}"}) {
+        CAPTURE(std::string(bad));
+        CHECK_FALSE(Json(bad).parse());
+    }
+    Json good("{\"a\": {\"b\": [1, -2.5e3, true, null, \"x\\\"y\\u0001\"]}, \"c\": 0}");
+    REQUIRE(good.parse());
+    CHECK(good.get("a.b[1]") == "-2.5e3");
+    CHECK(good.get("a.b[4]") == std::string("x\"y\x01"));
+    CHECK(good.get("c") == "0");
+}
+
+TEST_CASE("capi: the report quotes an awkward input name correctly, and applies overrides") {
+    Context ctx;
+    const char* name = "we\"ird\\na\tme\x01.cbg";
+    cb_geometry* g = parse_ok(ctx, kSquare, name);
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_GEOMETRY;
+    o.size = 0.125;
+    o.w1 = 7;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    const char* json = nullptr;
+    REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+    Json j(json);
+    REQUIRE_MESSAGE(j.parse(), json);
+    CHECK(j.get("input") == name);
+    CHECK(j.get("geometry.target_size") == "0.125");
+    CHECK(j.get("geometry.w1") == "7");
+    CHECK(j.get("geometry.w2") == "50");
+}
+
+TEST_CASE("capi: stages after geometry are CB_ERR_NOT_IMPLEMENTED, with no result") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, kSquare);
+    const char* names[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
+    for (int32_t until = CB_STAGE_TRIANGULATE; until <= CB_STAGE_MESH; ++until) {
+        CAPTURE(std::string(names[until]));
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = until;
+        cb_result* r = reinterpret_cast<cb_result*>(&o);  // must become NULL
+        CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_NOT_IMPLEMENTED);
+        CHECK(r == nullptr);
+        std::string message = errmsg(ctx);
+        CHECK(contains(message, "not implemented"));
+        // It names the first stage that does not exist, the one the run stopped at.
+        CHECK(contains(message, "triangulate"));
+    }
+}
+
+namespace {
+
+struct Progress {
+    int calls = 0;
+    int32_t cancel_at_call = -1;  // 1-based; -1 never
+    bool bad_value = false;
+    bool saw_geometry_done = false;
+
+    static int32_t report(void* user, int32_t stage, double fraction) {
+        auto* p = static_cast<Progress*>(user);
+        ++p->calls;
+        if (stage < CB_STAGE_GEOMETRY || stage > CB_STAGE_MESH || !(fraction >= 0 && fraction <= 1))
+            p->bad_value = true;
+        if (stage == CB_STAGE_GEOMETRY && fraction == 1.0) p->saw_geometry_done = true;
+        return p->calls == p->cancel_at_call ? 1 : 0;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("capi: the progress callback is called, and can cancel") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, read_text(example_path("naca0012.cbg")));
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_GEOMETRY;
+    Progress p;
+    o.progress = &Progress::report;
+    o.progress_user = &p;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    CHECK(p.calls >= 1);
+    CHECK(p.saw_geometry_done);
+    CHECK_FALSE(p.bad_value);
+
+    // Asking to stop at each call in turn always gives CB_ERR_CANCELLED and no result.
+    int calls = p.calls;
+    for (int k = 1; k <= calls; ++k) {
+        Progress q;
+        q.cancel_at_call = k;
+        o.progress_user = &q;
+        r = reinterpret_cast<cb_result*>(&q);
+        CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
+        CHECK(r == nullptr);
+        CHECK(q.calls == k);  // it stopped there
+        CHECK(contains(errmsg(ctx), "cancel"));
+    }
+    // Cancelling wins over a later stage that does not exist.
+    Progress q;
+    q.cancel_at_call = 1;
+    o.progress_user = &q;
+    o.until = CB_STAGE_MESH;
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
+    // And the context goes on as before.
+    o.progress = nullptr;
+    o.until = CB_STAGE_GEOMETRY;
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_OK);
+}
+
+TEST_CASE("capi: a geometry built by calls: outer loop first and counter-clockwise") {
+    Context ctx;
+    cb_geometry* g = nullptr;
+    REQUIRE(cb_geometry_create(ctx, &g) == CB_OK);
+    REQUIRE(g != nullptr);
+    // The views refuse an unvalidated geometry.
+    CHECK(cb_geometry_counts(g, nullptr, nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+
+    // The hole first and counter-clockwise, the outer loop second and clockwise: the library
+    // must reorder and reorient both.
+    const double hole[] = {1, 1, 2, 1, 2, 2, 1, 2};
+    const double outer[] = {0, 0, 0, 3, 1.5, 3, 3, 3, 3, 0};  // (1.5, 3) is flat but marked
+    const int32_t outer_corners[] = {0, 0, 1, 0, 0};
+    const double feature[] = {0.5, 0.5, 0.5, 1.5, 0.5, 2.5};
+    REQUIRE(cb_geometry_add_loop(g, hole, 4, nullptr) == CB_OK);
+    REQUIRE(cb_geometry_add_loop(g, outer, 5, outer_corners) == CB_OK);
+    REQUIRE(cb_geometry_add_feature(g, feature, 3) == CB_OK);
+    REQUIRE(cb_geometry_add_metric(g, 0.5, 0.5, 0.1, 0.05, 30) == CB_OK);
+    REQUIRE(cb_geometry_add_metric(g, 2.5, 2.5, 0.2, 0.2, 0) == CB_OK);
+    REQUIRE(cb_geometry_set_size(g, 0.25) == CB_OK);
+    REQUIRE(cb_geometry_set_weights(g, 10, 20) == CB_OK);
+    CHECK(cb_geometry_counts(g, nullptr, nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+    REQUIRE(cb_geometry_validate(g) == CB_OK);
+
+    View v = view_of(g);
+    CHECK(v.loops == 2);
+    CHECK(v.features == 1);
+    CHECK(v.metric == 2);
+    REQUIRE(v.loop_xy[0].size() == 10);
+    REQUIRE(v.loop_xy[1].size() == 8);
+    CHECK(signed_area(v.loop_xy[0]) == doctest::Approx(9.0));    // outer, counter-clockwise
+    CHECK(signed_area(v.loop_xy[1]) == doctest::Approx(-1.0));   // hole, clockwise
+    CHECK(v.area == doctest::Approx(8.0));
+    CHECK(v.target_size == 0.25);
+    // Same points as given, as sets.
+    auto points = [](const double* xy, int n) {
+        std::set<std::pair<double, double>> s;
+        for (int i = 0; i < n; ++i) s.insert({xy[2 * i], xy[2 * i + 1]});
+        return s;
+    };
+    CHECK(points(v.loop_xy[0].data(), 5) == points(outer, 5));
+    CHECK(points(v.loop_xy[1].data(), 4) == points(hole, 4));
+    REQUIRE(v.feature_xy.size() == 1);
+    CHECK(v.feature_xy[0] == std::vector<double>(feature, feature + 6));
+
+    // Corners: four right angles outside (n_c 1), the marked flat vertex (n_c 2), and four
+    // re-entrant 270 degree corners of the hole (n_c 3).
+    CHECK(v.corners == 9);
+    int by_nc[5] = {0, 0, 0, 0, 0};
+    for (const auto& c : v.corner_data) {
+        int32_t loop = int32_t(c[0]), vertex = int32_t(c[1]), nc = int32_t(c[3]);
+        double angle = c[2];
+        REQUIRE((loop == 0 || loop == 1));
+        const auto& xy = v.loop_xy[std::size_t(loop)];
+        int32_t n = int32_t(xy.size() / 2);
+        REQUIRE((vertex >= 0 && vertex < n));
+        // The interior angle from the loop's own points, the domain on the left.
+        int32_t a = (vertex + n - 1) % n, b = vertex, d = (vertex + 1) % n;
+        double ux = xy[2 * b] - xy[2 * a], uy = xy[2 * b + 1] - xy[2 * a + 1];
+        double wx = xy[2 * d] - xy[2 * b], wy = xy[2 * d + 1] - xy[2 * b + 1];
+        double turn = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) * 180 / 3.14159265358979323846;
+        CHECK(angle == doctest::Approx(180 - turn));
+        CHECK(nc == int32_t(std::lround(angle / 90)));
+        if (loop == 0 && nc == 2) {
+            CHECK(xy[2 * b] == 1.5);  // the marked vertex
+            CHECK(xy[2 * b + 1] == 3);
+        }
+        CHECK((loop == 0 ? (nc == 1 || nc == 2) : nc == 3));
+        ++by_nc[nc];
+    }
+    CHECK(by_nc[1] == 4);
+    CHECK(by_nc[2] == 1);
+    CHECK(by_nc[3] == 4);
+
+    // The report follows the geometry's own size and weights.
+    Json j(report_of(ctx, g));
+    REQUIRE(j.parse());
+    CHECK(j.get("input") == "geometry");
+    CHECK(j.get("geometry.target_size") == "0.25");
+    CHECK(j.get("geometry.w1") == "10");
+    CHECK(j.get("geometry.w2") == "20");
+    CHECK(j.get("geometry.holes") == "1");
+}
+
+TEST_CASE("capi: a smooth built hole gets one pi corner; defaults of a built geometry") {
+    Context ctx;
+    cb_geometry* g = nullptr;
+    REQUIRE(cb_geometry_create(ctx, &g) == CB_OK);
+    const double outer[] = {0, 0, 4, 0, 4, 4, 0, 4};
+    std::vector<double> circle;
+    const int kPoints = 48;
+    for (int i = 0; i < kPoints; ++i) {
+        double a = 2 * 3.14159265358979323846 * i / kPoints;
+        circle.push_back(2 + std::cos(a));
+        circle.push_back(2 + std::sin(a));
+    }
+    REQUIRE(cb_geometry_add_loop(g, outer, 4, nullptr) == CB_OK);
+    REQUIRE(cb_geometry_add_loop(g, circle.data(), kPoints, nullptr) == CB_OK);
+    // decompose validates an unvalidated geometry itself.
+    Json j(report_of(ctx, g));
+    REQUIRE(j.parse());
+    View v = view_of(g);
+    CHECK(v.corners == 5);
+    int on_hole = 0;
+    for (const auto& c : v.corner_data)
+        if (c[0] == 1) {
+            ++on_hole;
+            CHECK(c[3] == 2);
+            // The domain is outside the hole: a reflex angle, just over 180 degrees.
+            CHECK(c[2] == doctest::Approx(180 + 360.0 / kPoints));
+        }
+    CHECK(on_hole == 1);
+    // Default size: the bounding-box diagonal / 20.
+    CHECK(v.target_size == doctest::Approx(std::sqrt(32.0) / 20));
+    CHECK(j.get("geometry.w1") == "50");
+
+    // Adding to a validated geometry makes it unvalidated again.
+    const double feature[] = {0.5, 0.5, 0.5, 3.5};
+    REQUIRE(cb_geometry_add_feature(g, feature, 2) == CB_OK);
+    CHECK(cb_geometry_counts(g, nullptr, nullptr, nullptr, nullptr) == CB_ERR_USAGE);
+    REQUIRE(cb_geometry_validate(g) == CB_OK);
+    int32_t features = 0;
+    CHECK(cb_geometry_counts(g, nullptr, &features, nullptr, nullptr) == CB_OK);
+    CHECK(features == 1);
+    // Validating twice changes nothing.
+    View once = view_of(g);
+    REQUIRE(cb_geometry_validate(g) == CB_OK);
+    CHECK(view_of(g) == once);
+
+    // Bad values to the building calls are refused at once.
+    CHECK(cb_geometry_set_size(g, 0) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_size(g, -1) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_size(g, std::nan("")) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_weights(g, -1, 0) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_weights(g, 0, std::nan("")) == CB_ERR_USAGE);
+    CHECK(cb_geometry_add_loop(g, outer, -1, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_add_loop(g, nullptr, 3, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_add_feature(g, nullptr, 2) == CB_ERR_USAGE);
+
+    // A parsed geometry cannot be changed.
+    cb_geometry* parsed = parse_ok(ctx, kSquare);
+    CHECK(cb_geometry_add_loop(parsed, outer, 4, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_geometry_set_size(parsed, 1) == CB_ERR_USAGE);
+    CHECK(contains(errmsg(ctx), "parsed geometry"));
+    CHECK(cb_geometry_validate(parsed) == CB_OK);
+
+    // A geometry of one context cannot be decomposed in another.
+    Context other;
+    cb_result* r = nullptr;
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_GEOMETRY;
+    CHECK(cb_decompose(other, g, &o, &r) == CB_ERR_USAGE);
+    CHECK(contains(errmsg(other), "another context"));
+}
+
+TEST_CASE("capi: errors of a built geometry name loops, features and vertices by index") {
+    struct Shape {
+        std::vector<std::vector<double>> loops;
+        std::vector<std::vector<double>> features;
+        const char* expect;  // a part of the message
+    };
+    const std::vector<double> square = {0, 0, 3, 0, 3, 3, 0, 3};
+    const Shape shapes[] = {
+        {{}, {}, "no loop"},
+        {{square, {1, 1, 2, 1}}, {}, "loop 1 has 2 vertices"},
+        {{{0, 0, 1, 0, 1, 0, 0, 1}}, {}, "loop 0 vertex 2 repeats"},
+        {{square, {1, 1, 2, 1, 2, 2, 1, 1}}, {}, "the last vertex of loop 1 repeats its first"},
+        {{{0, 0, 1, 1, 1, 0, 0, 1}}, {}, "its segment from loop 0 vertex 2 crosses its segment from loop 0 vertex 0"},
+        {{square, {5, 5, 6, 5, 6, 6}}, {}, "loop 1 lies outside the outer loop (loop 0)"},
+        {{square, {2, 1, 4, 1, 4, 2, 2, 2}}, {}, "loop 1 vertex"},
+        {{square, {1, 1, 2, 1, 1.5, 2}, {1.2, 1.2, 1.6, 1.2, 1.4, 1.6}}, {}, "nested holes"},
+        {{square, {1, 1, 2, 1, 3, 1}}, {}, "loop 1 has zero area"},
+        {{square}, {{1, 1, 4, 1}}, "feature segment from feature 0 vertex 0 crosses the boundary segment from loop 0 vertex"},
+        {{square}, {{1, 1, 1, 1}}, "feature vertex at feature 0 vertex 1 repeats"},
+        {{square}, {{5, 5, 6, 6}}, "feature lies outside the domain"},
+        {{{0, 0, 1, 0, std::nan(""), 1}}, {}, "not finite"},
+    };
+    for (const Shape& shape : shapes) {
+        CAPTURE(std::string(shape.expect));
+        Context ctx;
+        cb_geometry* g = nullptr;
+        REQUIRE(cb_geometry_create(ctx, &g) == CB_OK);
+        for (const auto& l : shape.loops)
+            REQUIRE(cb_geometry_add_loop(g, l.data(), int32_t(l.size() / 2), nullptr) == CB_OK);
+        for (const auto& f : shape.features)
+            REQUIRE(cb_geometry_add_feature(g, f.data(), int32_t(f.size() / 2)) == CB_OK);
+        CHECK(cb_geometry_validate(g) == CB_ERR_GEOMETRY);
+        std::string message = errmsg(ctx);
+        CAPTURE(message);
+        CHECK(starts_with(message, "geometry: error: "));
+        CHECK(contains(message, shape.expect));
+        // No text, so no text location.
+        int32_t line = -5, column = -5;
+        int64_t offset = -5;
+        REQUIRE(cb_context_error_location(ctx, &line, &column, &offset) == CB_OK);
+        CHECK(line == 0);
+        CHECK(column == 0);
+        CHECK(offset == -1);
+        // decompose reports the same error, and gives no result.
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_GEOMETRY;
+        cb_result* r = reinterpret_cast<cb_result*>(&o);
+        CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_GEOMETRY);
+        CHECK(r == nullptr);
+        CHECK(errmsg(ctx) == message);
+    }
+}
+
+TEST_CASE("capi: cb_geometry_write round-trips, bit for bit") {
+    Context ctx;
+    std::vector<std::pair<std::string, cb_geometry*>> geometries;
+    for (const char* name : kExamples)
+        geometries.emplace_back(name, parse_ok(ctx, read_text(example_path(name)), name));
+    geometries.emplace_back("hole.poly", parse_ok(ctx, kPolyWithHole, "hole.poly"));
+    {
+        // A built one with awkward numbers: their shortest text must still read back exactly.
+        cb_geometry* g = nullptr;
+        REQUIRE(cb_geometry_create(ctx, &g) == CB_OK);
+        const double outer[] = {0.1, 0.2, 1.0 / 3.0, 1e-300, 3.0000000000000004, 2.0 / 3.0, 1e-7, 5.5};
+        const int32_t corners[] = {1, 0, 0, 1};
+        const double feature[] = {0.5, 0.5, 1.0 / 7.0, 1.0};
+        REQUIRE(cb_geometry_add_loop(g, outer, 4, corners) == CB_OK);
+        REQUIRE(cb_geometry_add_feature(g, feature, 2) == CB_OK);
+        REQUIRE(cb_geometry_add_metric(g, 0.3, 0.4, 0.01, 0.02, 12.345) == CB_OK);
+        REQUIRE(cb_geometry_set_weights(g, 0.1, 1e10) == CB_OK);
+        REQUIRE(cb_geometry_validate(g) == CB_OK);
+        geometries.emplace_back("built", g);
+    }
+    std::mt19937_64 rng(99);
+    for (int k = 0; k < 20; ++k) {
+        // Random star-shaped loops with random doubles: the round trip is exact for any value.
+        cb_geometry* g = nullptr;
+        REQUIRE(cb_geometry_create(ctx, &g) == CB_OK);
+        std::uniform_real_distribution<double> radius(0.5, 2.0);
+        std::vector<double> xy;
+        int n = 3 + k;
+        for (int i = 0; i < n; ++i) {
+            double a = 2 * 3.14159265358979323846 * i / n, r = radius(rng) * std::pow(10.0, k - 10);
+            xy.push_back(r * std::cos(a));
+            xy.push_back(r * std::sin(a));
+        }
+        REQUIRE(cb_geometry_add_loop(g, xy.data(), n, nullptr) == CB_OK);
+        REQUIRE(cb_geometry_validate(g) == CB_OK);
+        geometries.emplace_back("star " + std::to_string(k), g);
+    }
+    for (const auto& [name, g] : geometries) {
+        CAPTURE(std::string(name));
+        const char* text = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_geometry_write(g, &text, &length) == CB_OK);
+        REQUIRE(text != nullptr);
+        CHECK(std::strlen(text) == length);
+        std::string first(text, length);
+        CHECK(starts_with(first, "crossblock 1\n"));
+        cb_geometry* back = parse_ok(ctx, first, "roundtrip.cbg", CB_FORMAT_CBG);
+        CHECK(view_of(back) == view_of(g));
+        // Writing the copy gives the same text: writing is a fixed point.
+        REQUIRE(cb_geometry_write(back, &text, &length) == CB_OK);
+        CHECK(std::string(text, length) == first);
+    }
+}
+
+TEST_CASE("capi: cb_geometry_load: examples, missing files, unknown and unsupported types") {
+    Context ctx;
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        std::string path = example_path(name);
+        cb_geometry* loaded = nullptr;
+        REQUIRE(cb_geometry_load(ctx, path.c_str(), &loaded) == CB_OK);
+        cb_geometry* parsed = parse_ok(ctx, read_text(path), path.c_str());
+        CHECK(view_of(loaded) == view_of(parsed));
+        CHECK(untimed(report_of(ctx, loaded)) != std::map<std::string, std::string>{});
+        auto a = untimed(report_of(ctx, loaded)), b = untimed(report_of(ctx, parsed));
+        a.erase("memory.arena_peak_bytes");
+        b.erase("memory.arena_peak_bytes");
+        CHECK(a == b);
+    }
+    cb_geometry* g = reinterpret_cast<cb_geometry*>(&ctx);
+    CHECK(cb_geometry_load(ctx, "examples/geometries/no_such_file.cbg", &g) == CB_ERR_IO);
+    CHECK(g == nullptr);
+    CHECK(starts_with(errmsg(ctx), "examples/geometries/no_such_file.cbg: error: "));
+    CHECK(cb_geometry_load(ctx, "no/such/dir/x.poly", &g) == CB_ERR_IO);
+    CHECK(contains(errmsg(ctx), "no/such/dir/x.poly"));
+    CHECK(cb_geometry_load(ctx, "examples/geometries/square.txt", &g) == CB_ERR_USAGE);
+    CHECK(contains(errmsg(ctx), "square.txt"));
+    CHECK(cb_geometry_load(ctx, "Makefile", &g) == CB_ERR_USAGE);
+    for (const char* surface : {"wing.obj", "wing.off", "wing.stl", "WING.OBJ"}) {
+        CAPTURE(std::string(surface));
+        g = reinterpret_cast<cb_geometry*>(&ctx);
+        // Not implemented whether or not the file exists: the type decides.
+        CHECK(cb_geometry_load(ctx, surface, &g) == CB_ERR_NOT_IMPLEMENTED);
+        CHECK(g == nullptr);
+        CHECK(contains(errmsg(ctx), surface));
+        CHECK(contains(errmsg(ctx), "not implemented"));
+    }
+    // An uppercase extension is still .cbg, so a missing one is an I/O error, not a usage one.
+    CHECK(cb_geometry_load(ctx, "examples/geometries/SQUARE.CBG", &g) == CB_ERR_IO);
+}
+
+TEST_CASE("capi: .poly text parses through the API") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, kPolyWithHole, "hole.poly");  // by the name
+    View v = view_of(g);
+    CHECK(v.loops == 2);
+    CHECK(v.area == doctest::Approx(12.0));
+    cb_geometry* h = parse_ok(ctx, kPolyWithHole, "no extension", CB_FORMAT_POLY);  // by the format
+    CHECK(view_of(h) == v);
+    // The same text read as format v1 is a parse error.
+    cb_geometry* x = nullptr;
+    CHECK(cb_geometry_parse(ctx, kPolyWithHole, sizeof kPolyWithHole - 1, "hole.cbg", CB_FORMAT_AUTO, &x) ==
+          CB_ERR_PARSE);
+}
+
+TEST_CASE("capi: two contexts in two threads give identical reports") {
+    std::string naca = read_text(example_path("naca0012.cbg"));
+    std::string hole = read_text(example_path("square_hole.cbg"));
+    constexpr int kRounds = 20;
+    auto work = [&](std::vector<std::string>* reports, bool fixed) {
+        // One context per thread; the fixed one over its own buffer.
+        std::vector<unsigned char> buffer(fixed ? 1 << 20 : 0);
+        cb_context* ctx = nullptr;
+        cb_status s = fixed ? cb_context_create_fixed(buffer.data(), buffer.size(), &ctx)
+                            : cb_context_create(nullptr, nullptr, nullptr, &ctx);
+        if (s != CB_OK) return;
+        for (int i = 0; i < kRounds; ++i) {
+            for (const std::string* text : {&naca, &hole}) {
+                cb_geometry* g = nullptr;
+                cb_result* r = nullptr;
+                cb_options o;
+                cb_options_init(&o, sizeof o);
+                o.until = CB_STAGE_GEOMETRY;
+                const char* json = nullptr;
+                if (cb_geometry_parse(ctx, text->data(), text->size(), "t.cbg", CB_FORMAT_AUTO, &g) != CB_OK ||
+                    cb_decompose(ctx, g, &o, &r) != CB_OK || cb_result_report(r, &json, nullptr) != CB_OK) {
+                    reports->push_back(std::string("failed: ") + cb_context_errmsg(ctx));
+                } else {
+                    reports->push_back(json);
+                }
+            }
+            cb_context_reset(ctx);
+        }
+        cb_context_destroy(ctx);
+    };
+    for (bool fixed : {false, true}) {
+        CAPTURE(fixed);
+        std::vector<std::string> a, b, serial;
+        std::thread ta(work, &a, fixed), tb(work, &b, fixed);
+        ta.join();
+        tb.join();
+        work(&serial, fixed);
+        REQUIRE(a.size() == std::size_t(2 * kRounds));
+        REQUIRE(b.size() == a.size());
+        REQUIRE(serial.size() == a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            CAPTURE(a[i]);
+            REQUIRE(!starts_with(a[i], "failed"));
+            auto ua = untimed(a[i]);
+            if (fixed) {
+                // Peak bytes include alignment padding, which depends on where each thread's
+                // buffer starts; everything else must agree.
+                ua.erase("memory.arena_peak_bytes");
+                auto ub = untimed(b[i]), us = untimed(serial[i]);
+                ub.erase("memory.arena_peak_bytes");
+                us.erase("memory.arena_peak_bytes");
+                CHECK(ua == ub);
+                CHECK(ua == us);
+            } else {
+                CHECK(ua == untimed(b[i]));
+                CHECK(ua == untimed(serial[i]));
+            }
+            // Same input in every round: the reports agree from round to round too, the
+            // peak aside (it is since the context's creation, so round 0 reports less).
+            auto now = untimed(a[i]), first = untimed(a[i % 2]);
+            now.erase("memory.arena_peak_bytes");
+            first.erase("memory.arena_peak_bytes");
+            CHECK(now == first);
+            if (i >= 2) CHECK(untimed(a[i]) == untimed(a[2 + i % 2]));
+        }
+    }
+}
+
+TEST_CASE("capi: the same input twice gives identical geometry, in one context or two") {
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        std::string text = read_text(example_path(name));
+        Context one, two;
+        cb_geometry* a = parse_ok(one, text, name);
+        cb_geometry* b = parse_ok(one, text, name);
+        cb_geometry* c = parse_ok(two, text, name);
+        View va = view_of(a);
+        CHECK(va == view_of(b));
+        CHECK(va == view_of(c));
+        const char* ta = nullptr;
+        const char* tc = nullptr;
+        REQUIRE(cb_geometry_write(a, &ta, nullptr) == CB_OK);
+        REQUIRE(cb_geometry_write(c, &tc, nullptr) == CB_OK);
+        CHECK(std::string(ta) == std::string(tc));
+        // The comparison itself can tell geometries apart.
+        if (std::string(name) != "square.cbg") {
+            cb_geometry* square = parse_ok(two, read_text(example_path("square.cbg")), "square.cbg");
+            CHECK_FALSE(view_of(square) == va);
+        }
+    }
+}
