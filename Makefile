@@ -71,17 +71,10 @@ $(REPLAY): fuzz/replay.cpp fuzz/fuzz_geometry.cpp $(LIB)
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALLCXX) fuzz/replay.cpp fuzz/fuzz_geometry.cpp $(LIB) -o $@
 
-# SANITIZE=1 (set by .ci/run for its ASan build) leaves out zero_alloc, which replaces
-# malloc itself and so cannot run under AddressSanitizer, which owns malloc.
-ifeq ($(SANITIZE),1)
-test: $(UNIT) $(CAPI_C) $(REPLAY) $(README_C) $(CLI)
-	@echo "zero_alloc: not run in a sanitizer build (it replaces malloc, which ASan owns)"
-else
 test: $(UNIT) $(CAPI_C) $(ZERO) $(REPLAY) $(README_C) $(CLI)
-	$(ZERO) examples/geometries
-endif
 	$(UNIT)
 	$(CAPI_C) examples/geometries
+	$(ZERO) examples/geometries
 	$(REPLAY) fuzz/corpus fuzz/regressions
 	$(README_C) | grep -q '"status": "ok"' && echo "readme_example: 1 passed, 0 failed"
 	sh tests/cli/cli_test.sh $(CLI)

@@ -132,7 +132,7 @@ cb_status cb_context_set_memory_limit(cb_context* ctx, size_t max_bytes);
 
 /*
  * Memory figures of the arena, in bytes; any pointer may be NULL.
- *   used: handed out now; peak: the most ever handed out since creation;
+ *   used: handed out now; peak: the most handed out since creation or the last reset;
  *   reserved: taken from the allocator or buffer;
  *   failed_request: the size of the request that caused the last CB_ERR_NOMEM (0: none
  *   since the last reset).
@@ -144,7 +144,8 @@ cb_status cb_context_memory(const cb_context* ctx, size_t* used, size_t* peak, s
  * The message of the last failed call on this context, "" if the last call succeeded.
  * Parse and geometry errors read "name:line:column: error: ..." (text input) or
  * "name: error: loop 2 vertex 5 ..." (geometry built by calls). Valid until the next
- * call on the context. NULL ctx gives "".
+ * call on the context that can fail; cb_context_errmsg, cb_context_error_location and
+ * cb_context_memory leave it as it is. NULL ctx gives "".
  */
 const char* cb_context_errmsg(const cb_context* ctx);
 
@@ -181,7 +182,8 @@ typedef struct cb_options {
 /*
  * Fills options with the defaults above. Pass sizeof(cb_options): a caller built against
  * an older, shorter struct gets only the fields it knows filled, and cb_decompose uses
- * defaults for the rest. Errors: CB_ERR_USAGE (NULL, or struct_size too small to hold
+ * defaults for the rest. A struct_size larger than this library's cb_options (a newer
+ * caller) fills the fields this library knows and sets struct_size to its own size. Errors: CB_ERR_USAGE (NULL, or struct_size too small to hold
  * struct_size itself).
  */
 cb_status cb_options_init(cb_options* options, size_t struct_size);

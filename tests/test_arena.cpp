@@ -198,15 +198,16 @@ TEST_CASE("arena: reset makes the whole fixed buffer usable again") {
         CHECK(arena.used() == sizeof buffer);
         CHECK_THROWS_AS((void)arena.allocate(1, 1), std::bad_alloc);
         CHECK(arena.failed_request() == 1);
+        CHECK(arena.peak() == sizeof buffer);
         arena.reset();
         CHECK(arena.used() == 0);
+        CHECK(arena.peak() == 0);
         CHECK(arena.failed_request() == 0);
         CHECK(arena.reserved() == sizeof buffer);
         // Fragment it differently each round before the next whole-buffer request.
         for (int i = 0; i <= round; ++i) (void)arena.allocate(100 + std::size_t(i) * 7, 16);
         arena.reset();
     }
-    CHECK(arena.peak() == sizeof buffer);
 }
 
 TEST_CASE("arena: callback chunks are counted, limited, and all given back") {
@@ -376,7 +377,7 @@ TEST_CASE("arena: reset keeps one chunk, the largest, and gives back the rest") 
     }
 }
 
-TEST_CASE("arena: used follows the blocks, peak never goes down") {
+TEST_CASE("arena: used follows the blocks, peak never goes down within a run") {
     std::mt19937 rng(7);
     for (int kind = 0; kind < 2; ++kind) {
         CAPTURE(kind);
@@ -386,8 +387,8 @@ TEST_CASE("arena: used follows the blocks, peak never goes down") {
             kind == 0 ? std::make_unique<Arena>(buffer, sizeof buffer)
                       : std::make_unique<Arena>(&CountingAllocator::allocate,
                                                 &CountingAllocator::release, &counter, 0);
-        std::size_t last_peak = 0;
         for (int round = 0; round < 3; ++round) {
+            std::size_t last_peak = 0;
             std::size_t previous_used = arena->used();
             for (int i = 0; i < 200; ++i) {
                 std::size_t n = std::uniform_int_distribution<std::size_t>(1, 200)(rng);
@@ -403,8 +404,9 @@ TEST_CASE("arena: used follows the blocks, peak never goes down") {
                 last_peak = arena->peak();
             }
             arena->reset();
+            CHECK(last_peak > 0);
             CHECK(arena->used() == 0);
-            CHECK(arena->peak() == last_peak);  // peak is since creation, not since reset
+            CHECK(arena->peak() == 0);  // peak is per run: a reused context reports its own
         }
     }
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory_resource>
 #include <string>
@@ -535,5 +536,75 @@ TEST_CASE("validation is deterministic and idempotent") {
         CHECK(points_of(a.loops[0]) == before);
         CHECK(a.area == area);
         CHECK(a.corners.size() == corners);
+    }
+}
+
+TEST_CASE("tiny and huge domains: the same decisions as at unit scale") {
+    // The predicates are exact at any scale, so nothing else may depend on the size of the
+    // numbers: not the choice of the outer loop (written last here), not the corners.
+    int tested = 0;
+    for (uint64_t seed = 1; seed <= 100; ++seed) {
+        CAPTURE(seed);
+        Rng rng(9000 + seed);
+        DomainSpec spec = cbtest::random_domain(rng);
+        if (spec.holes.empty()) continue;
+        for (double scale : {1e-200, 0x1p-500, 1e140}) {
+            CAPTURE(scale);
+            DomainSpec s = cbtest::transformed(spec, scale, rng.uniform(0, 2 * cbtest::kTestPi), {0, 0});
+            s.metric.clear();  // metric sizes of 1e-203 are fine, but keep the text short
+            RenderOptions o;
+            o.outer_position = int32_t(s.holes.size());
+            o.reverse_loops = rng.next();
+            Domain d(std::pmr::new_delete_resource());
+            Outcome r = read_into(d, cbtest::render_cbg(s, o));
+            INFO(r.message);
+            REQUIRE(r.ok);
+            CHECK(same_cycle(s.outer.points, points_of(d.loops[0])));
+            check_corners(d);
+            // 1e-400 is below the double range: only there may the area be lost.
+            long double area = cbtest::spec_area_ld(s);
+            if (scale > 1e-160) CHECK(std::fabs((long double)d.area - area) <= 1e-9L * area);
+            ++tested;
+        }
+    }
+    CHECK(tested > 150);
+}
+
+TEST_CASE("a tiny loop folding back on itself is refused as a fold") {
+    // The edges (0,0) -> (2e-200,0) -> (1e-200,0) fold back: their dot product, 1e-400, is below
+    // the double range, so the fold must be seen by signs, not by multiplying.
+    const std::string text =
+        "crossblock 1\nloop\n  p 0 0\n  p 2e-200 0\n  p 1e-200 0\n  p 1e-200 1e-200\nend\n";
+    Domain d(std::pmr::new_delete_resource());
+    Outcome r = read_into(d, text);
+    INFO(r.message);
+    REQUIRE_FALSE(r.ok);
+    CHECK(r.status == Status::geometry);
+    CHECK(r.where.line == 4);
+    CHECK(r.where.column == 3);
+    CHECK(r.message.find("overlaps its segment from line 3") != std::string::npos);
+}
+
+TEST_CASE("a needle-sharp spike keeps its tiny corner angle, whatever the scale") {
+    // The angle is measured between the edges leaving the vertex, not as pi minus a turn
+    // that rounds to pi, so it stays > 0 and its n_c is 0.
+    for (double scale : {1e-6, 1.0, 1e6}) {
+        CAPTURE(scale);
+        Domain d(std::pmr::new_delete_resource());
+        d.name = "spike.cbg";
+        char text[160];
+        std::snprintf(text, sizeof text, "crossblock 1\nloop\n  p 0 0\n  p %.17g 0\n  p 0 %.17g\nend\n",
+                      10 * scale, 1e-14 * scale);
+        crossblock::parse_cbg(d, text, std::strlen(text));
+        crossblock::validate_domain(d);
+        REQUIRE(d.corners.size() == 3);
+        for (const crossblock::Corner& c : d.corners) {
+            CHECK(c.angle > 0);
+            CHECK(c.angle < 2 * 3.14159265358979323846);
+        }
+        // The vertex at (10 s, 0) has an angle of about 1e-15 radians.
+        const crossblock::Corner& tip = d.corners[1];
+        CHECK(tip.angle == doctest::Approx(1e-15).epsilon(1e-3));
+        CHECK(tip.n == 0);
     }
 }

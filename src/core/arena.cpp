@@ -71,6 +71,7 @@ void Arena::reset() {
         end_ = reinterpret_cast<unsigned char*>(keep) + keep->size;
     }
     used_ = 0;
+    peak_ = 0;  // a reused context reports the peak of its current run
     failed_request_ = 0;
 }
 

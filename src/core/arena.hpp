@@ -22,7 +22,7 @@ public:
     Arena(const Arena&) = delete;
     Arena& operator=(const Arena&) = delete;
 
-    // Forgets every allocation; keeps the largest chunk for the next run.
+    // Forgets every allocation and the peak; keeps the largest chunk for the next run.
     void reset();
     void set_limit(std::size_t limit) { limit_ = limit; }
 

@@ -89,10 +89,13 @@ Vec2 unit_exponent(Vec2 v) {
     return {std::ldexp(v.x, -e), std::ldexp(v.y, -e)};
 }
 
-// The turn at b from edge a -> b to edge b -> c, counter-clockwise positive, in (-pi, pi].
-double turn_at(Vec2 a, Vec2 b, Vec2 c) {
-    Vec2 u = unit_exponent(b - a), v = unit_exponent(c - b);
-    return std::atan2(cross(u, v), dot(u, v));
+// The angle at b inside a loop a -> b -> c with the domain on its left, in (0, 2 pi):
+// measured between the two edges leaving b, so a needle-sharp spike keeps its tiny angle
+// instead of losing it in pi minus a turn close to pi.
+double interior_angle_at(Vec2 a, Vec2 b, Vec2 c) {
+    Vec2 next = unit_exponent(c - b), previous = unit_exponent(a - b);
+    double angle = std::atan2(cross(next, previous), dot(next, previous));
+    return angle > 0 ? angle : angle + 2 * kPi;
 }
 
 int sign_of(double a, double b) { return (a > b) - (a < b); }
@@ -464,21 +467,22 @@ private:
         for (std::size_t li = 0; li < d_.loops.size(); ++li) {
             const Loop& l = d_.loops[li];
             std::size_t n = l.points.size(), count = 0, sharpest = 0;
-            double sharpest_turn = -1;
+            double sharpest_angle = kPi;
             for (std::size_t i = 0; i < n; ++i) {
-                double turn = turn_at(l.points[(i + n - 1) % n], l.points[i], l.points[(i + 1) % n]);
-                double angle = kPi - turn;  // interior: the domain is on the left
+                double angle = interior_angle_at(l.points[(i + n - 1) % n], l.points[i],
+                                                 l.points[(i + 1) % n]);
                 int32_t nc = int32_t(std::lround(angle / (kPi / 2)));
-                if (std::fabs(turn) > sharpest_turn) { sharpest_turn = std::fabs(turn); sharpest = i; }
+                if (std::fabs(angle - kPi) > std::fabs(sharpest_angle - kPi)) {
+                    sharpest_angle = angle;
+                    sharpest = i;
+                }
                 if (nc == 2 && !l.marked_corner[i]) continue;
                 d_.corners.push_back({int32_t(li), int32_t(i), angle, nc, false});
                 ++count;
             }
             if (count == 0 && li > 0) {
                 // A smooth hole gets one pi corner so no separatrix spirals round it (paper §7).
-                double angle = kPi - turn_at(l.points[(sharpest + n - 1) % n], l.points[sharpest],
-                                             l.points[(sharpest + 1) % n]);
-                d_.corners.push_back({int32_t(li), int32_t(sharpest), angle, 2, true});
+                d_.corners.push_back({int32_t(li), int32_t(sharpest), sharpest_angle, 2, true});
             }
         }
     }

@@ -1,4 +1,5 @@
 // Segment recovery in a Delaunay triangulation by edge flips (Sloan 1993) and Lawson's flips back to the constrained Delaunay triangulation, then removal of everything outside the loops (paper §4.5).
+#include <algorithm>
 #include <cstdio>
 
 #include "core/failure.hpp"
@@ -34,12 +35,12 @@ public:
     }
 
 private:
-    void tag_edge(int32_t u, int32_t v, int32_t s) {
+    void constrain_edge(int32_t u, int32_t v) {
         int32_t h = m_.find_edge(u, v);
         if (h < 0) internal("a recovered segment is not an edge");
-        m_.tag[std::size_t(h)] = s;
-        int32_t g = m_.tn[std::size_t(h)];
-        if (g >= 0) m_.tag[std::size_t(g)] = s;
+        m_.set_constrained(h);
+        int32_t g = m_.twin(h);
+        if (g >= 0) m_.set_constrained(g);
     }
 
     // Segment s now ends at c, an input vertex found on it; the rest becomes a segment of its own.
@@ -61,26 +62,26 @@ private:
         const int32_t t0 = m_.vtri[std::size_t(a)];
         int32_t t = t0, first = -1, right = -1, left = -1;
         do {
-            std::size_t q = 3 * std::size_t(t);
-            int32_t k = m_.tv[q] == a ? 0 : m_.tv[q + 1] == a ? 1 : 2;
-            int32_t x = m_.tv[q + std::size_t(next3(k))], y = m_.tv[q + std::size_t(prev3(k))];
+            const int32_t q = 3 * t;
+            int32_t k = m_.apex(q) == a ? 0 : m_.apex(q + 1) == a ? 1 : 2;
+            int32_t x = m_.apex(q + next3(k)), y = m_.apex(q + prev3(k));
             if (x == b || y == b) {
-                tag_edge(a, b, s);
+                constrain_edge(a, b);
                 return;
             }
             Vec2 px = m_.at(x);
             double ox = orient2d(pa, pb, px);
             if (ox == 0 && dot(px - pa, pb - pa) > 0) {
                 cut(s, x);
-                tag_edge(a, x, s);
+                constrain_edge(a, x);
                 return;
             }
             if (first < 0 && ox < 0 && orient2d(pa, pb, m_.at(y)) > 0) {
-                first = int32_t(q) + k;
+                first = q + k;
                 right = x;
                 left = y;
             }
-            int32_t g = m_.tn[q + std::size_t(next3(k))];
+            int32_t g = m_.twin(q + next3(k));
             if (g < 0) internal("an input vertex on the hull of the enclosing box");
             t = g / 3;
         } while (t != t0);
@@ -91,7 +92,7 @@ private:
         int32_t h = first, c = -1;
         for (;;) {
             queue_.push_back({right, left});
-            int32_t g = m_.tn[std::size_t(h)];
+            int32_t g = m_.twin(h);
             if (g < 0) internal("a segment leaves the enclosing box");
             int32_t n = g / 3, j = g - 3 * n;
             int32_t w = m_.vertex(n, j);
@@ -115,7 +116,7 @@ private:
         }
         if (c != b) cut(s, c);
         flip_out(a, c);
-        tag_edge(a, c, s);
+        constrain_edge(a, c);
         restore_delaunay(a, c);
     }
 
@@ -137,8 +138,7 @@ private:
             }
             int32_t h = m_.find_edge(e.u, e.v);
             if (h < 0) internal("a crossing edge vanished");
-            int32_t g = m_.tn[std::size_t(h)];
-            int32_t p1 = m_.vertex(h / 3, h % 3), p2 = m_.vertex(g / 3, g % 3);
+            int32_t p1 = m_.apex(h), p2 = m_.apex(m_.twin(h));
             Vec2 q1 = m_.at(p1), q2 = m_.at(p2);
             double o1 = orient2d(q1, q2, m_.at(e.u)), o2 = orient2d(q1, q2, m_.at(e.v));
             if ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) {
@@ -168,21 +168,21 @@ private:
             int32_t h = m_.find_edge(e.u, e.v);
             if (h < 0) continue;
             push_triangle_edges(h);
-            push_triangle_edges(m_.tn[std::size_t(h)]);
+            push_triangle_edges(m_.twin(h));
         }
         int32_t h = m_.find_edge(a, c);
         push_triangle_edges(h);
-        push_triangle_edges(m_.tn[std::size_t(h)]);
+        push_triangle_edges(m_.twin(h));
         std::size_t steps = 0;
         while (!lawson_.empty()) {
             if (++steps > (std::size_t(1) << 40)) internal("flips did not end");
             EdgeKey e = lawson_.back();
             lawson_.pop_back();
             int32_t f = m_.find_edge(e.u, e.v);
-            if (f < 0 || m_.tag[std::size_t(f)] >= 0) continue;
-            int32_t g = m_.tn[std::size_t(f)];
+            if (f < 0 || m_.constrained(f)) continue;
+            int32_t g = m_.twin(f);
             if (g < 0) continue;
-            int32_t p1 = m_.vertex(f / 3, f % 3), p2 = m_.vertex(g / 3, g % 3);
+            int32_t p1 = m_.apex(f), p2 = m_.apex(g);
             // Triangle f/3 is (p1, u, v), counter-clockwise.
             if (incircle(m_.at(p1), m_.at(e.u), m_.at(e.v), m_.at(p2)) > 0) {
                 m_.flip(f);
@@ -203,23 +203,26 @@ private:
 void recover_segments(WorkMesh& m) { Recovery(m).run(); }
 
 void remove_exterior(WorkMesh& m) {
+    m.index_segments();
     // Every triangle on the left of a loop edge (the loop's own direction) is inside, every one on
     // its right outside; from the inside ones, whatever is reached without crossing a loop is inside.
     constexpr int32_t kUnknown = 0, kInside = 1, kOutside = 2;
     const int32_t n = m.slots();
-    m.mark.assign(std::size_t(n), kUnknown);
+    std::fill(m.mark.begin(), m.mark.end(), kUnknown);
     Vector<int32_t> stack(m.memory);
-    auto loop_edge = [&](std::size_t h) {
-        int32_t s = m.tag[h];
-        return s >= 0 && tag_is_loop(m.segments[std::size_t(s)].owner);
+    // 0: not on a loop; 1: on a loop, this triangle inside; 2: on a loop, this triangle outside.
+    auto loop_side = [&](int32_t h) {
+        if (!m.constrained(h)) return 0;
+        const Segment& s = m.segments[std::size_t(m.segment_of(m.origin(h), m.dest(h)))];
+        if (!tag_is_loop(s.owner)) return 0;
+        return m.origin(h) == s.a ? 1 : 2;
     };
     for (int32_t t = 0; t < n; ++t) {
         if (!m.alive(t)) continue;
         for (int32_t i = 0; i < 3; ++i) {
-            std::size_t h = 3 * std::size_t(t) + std::size_t(i);
-            if (!loop_edge(h)) continue;
-            bool along = m.vertex(t, next3(i)) == m.segments[std::size_t(m.tag[h])].a;
-            int32_t want = along ? kInside : kOutside;
+            int32_t side = loop_side(3 * t + i);
+            if (side == 0) continue;
+            int32_t want = side == 1 ? kInside : kOutside;
             int32_t& state = m.mark[std::size_t(t)];
             if (state != kUnknown && state != want) internal("a triangle lies on both sides of the boundary");
             if (state == kUnknown && want == kInside) stack.push_back(t);
@@ -230,16 +233,15 @@ void remove_exterior(WorkMesh& m) {
         int32_t t = stack.back();
         stack.pop_back();
         for (int32_t i = 0; i < 3; ++i) {
-            std::size_t h = 3 * std::size_t(t) + std::size_t(i);
-            if (loop_edge(h)) continue;
-            int32_t g = m.tn[h];
+            int32_t h = 3 * t + i;
+            if (loop_side(h) != 0) continue;
+            int32_t g = m.twin(h);
             if (g < 0) internal("the domain reaches the enclosing box");
-            int32_t u = g / 3;
-            int32_t& state = m.mark[std::size_t(u)];
+            int32_t& state = m.mark[std::size_t(g / 3)];
             if (state == kOutside) internal("the inside of the domain reaches its outside");
             if (state == kUnknown) {
                 state = kInside;
-                stack.push_back(u);
+                stack.push_back(g / 3);
             }
         }
     }
@@ -247,12 +249,10 @@ void remove_exterior(WorkMesh& m) {
         if (m.alive(t) && m.mark[std::size_t(t)] != kInside) m.free_triangle(t);
     for (int32_t t = 0; t < n; ++t) {
         if (!m.alive(t)) continue;
-        for (int32_t i = 0; i < 3; ++i) {
-            std::size_t h = 3 * std::size_t(t) + std::size_t(i);
-            if (loop_edge(h)) m.tn[h] = -1;
-        }
+        for (int32_t i = 0; i < 3; ++i)
+            if (loop_side(3 * t + i) != 0) m.set_twin(3 * t + i, -1, true);
     }
-    m.mark.assign(std::size_t(n), 0);
+    std::fill(m.mark.begin(), m.mark.end(), 0);
     m.stamp = 0;
 }
 

@@ -65,17 +65,15 @@ void triangulate_points(WorkMesh& m) {
     m.add_vertex({x1 + margin, y1 + margin}, 0, -1);
     m.add_vertex({x0 - margin, y1 + margin}, 0, -1);
     const int32_t b = m.box_first;
-    int32_t t0 = m.new_triangle(), t1 = m.new_triangle();
+    const int32_t t0 = m.new_triangle(), t1 = m.new_triangle();
     // t0 = (b0, b1, b2), t1 = (b0, b2, b3); they share b2-b0 (edge 1 of t0, edge 2 of t1).
-    m.tv[0] = b;
-    m.tv[1] = b + 1;
-    m.tv[2] = b + 2;
-    m.tv[3] = b;
-    m.tv[4] = b + 2;
-    m.tv[5] = b + 3;
-    for (int32_t k = 0; k < 6; ++k) m.tn[std::size_t(k)] = -1;
-    m.tn[3 * std::size_t(t0) + 1] = 3 * t1 + 2;
-    m.tn[3 * std::size_t(t1) + 2] = 3 * t0 + 1;
+    const int32_t corners[6] = {b, b + 1, b + 2, b, b + 2, b + 3};
+    for (int32_t k = 0; k < 6; ++k) {
+        m.tv[std::size_t(k)] = corners[k];
+        m.tn[std::size_t(k)] = encode_edge(-1, false);
+    }
+    m.set_twin(3 * t0 + 1, 3 * t1 + 2, false);
+    m.set_twin(3 * t1 + 2, 3 * t0 + 1, false);
 
     // BRIO: rounds of growing size (about half the points in the last, a quarter in the one
     // before, ...), each round in Hilbert order. Early rounds spread out over the domain keep the
@@ -107,7 +105,7 @@ void triangulate_points(WorkMesh& m) {
         t = m.locate(p, t);
         if (t < 0 || m.grow_cavity(p, t, -1, false) != CavityStatus::ok)
             throw Failure(Status::internal, {}, "triangulate: inserting an input point failed");
-        m.fill_cavity(k.vertex, -1, -1, -1);
+        m.fill_cavity(k.vertex, -1, -1);
         t = m.created[0];
     }
 }

@@ -18,14 +18,19 @@ constexpr double kPi = 3.14159265358979323846;
 // it is longer than kSegmentRatio * h. Refinement stops with circumradii between about half and
 // all of that bound, and these values make the mean edge about h, so that a uniform size h gives
 // close to area / (sqrt(3)/4 h^2) triangles (measured by bench/triangulate.cpp and the tests).
-constexpr double kSizeRatio = 0.85;
+constexpr double kSizeRatio = 0.78;
 constexpr double kSegmentRatio = 1.0;
 
-// Priority classes: the highest holds triangles with a bad angle (mended first, while their
-// neighbourhood is in cache), the others triangles too big, by octaves of R^2 / (kSizeRatio h)^2:
-// the biggest are split first, which keeps neighbouring sizes alike and the cavities small.
+// Priority classes, each a stack. The highest holds triangles with a bad angle (mended first,
+// while their neighbourhood is in cache); then the much too big (circumradius over 16 times the
+// bound), by octaves of R^2 / (kSizeRatio h)^2, the biggest first, so that the coarse levels are
+// laid down evenly; last, one class for all the others. That last class does nearly all the work,
+// and as a stack it refines one neighbourhood after another: twice as fast at a million
+// triangles as any order that jumps about, for the same mesh quality and count.
 constexpr int32_t kBuckets = 64;
 constexpr int32_t kSkinny = kBuckets - 1;
+constexpr int32_t kCoarseOctave = 8;
+constexpr double kCoarse = 256;  // 2^kCoarseOctave
 
 // Shewchuk's exemption for the triangles small input angles force: a skinny triangle whose
 // shortest edge joins two segment vertices, on two segments meeting at an input vertex at
@@ -37,6 +42,7 @@ struct SegmentItem {
 };
 
 inline bool encroaches(Vec2 a, Vec2 b, Vec2 p) { return dot(a - p, b - p) < 0; }
+inline double min2(double a, double b) { return b < a ? b : a; }
 
 class Refiner {
 public:
@@ -67,8 +73,8 @@ public:
             if (!m_.alive(t)) continue;
             for (int32_t i = 0; i < 3; ++i) {
                 int32_t h = 3 * t + i;
-                if (m_.tag[std::size_t(h)] >= 0 && segment_wants_split(h))
-                    segments_.push_back({h, m_.vertex(t, next3(i)), m_.vertex(t, prev3(i))});
+                if (m_.constrained(h) && segment_wants_split(h))
+                    segments_.push_back({h, m_.origin(h), m_.dest(h)});
             }
             push(t);
         }
@@ -80,6 +86,11 @@ public:
             if (classify(t) < 0) continue;
             split_triangle(t);
         }
+        if (std::getenv("CB_STATS"))
+            std::fprintf(stderr, "splits %lld seg %lld rejected %lld given up %lld lost %lld created/insert %.3f\n",
+                         (long long)stats_.triangle_splits, (long long)stats_.segment_splits,
+                         (long long)stats_.rejected, (long long)stats_.given_up, (long long)stats_.lost_causes,
+                         double(created_total_) / double(stats_.triangle_splits + stats_.segment_splits));
         return stats_;
     }
 
@@ -90,8 +101,8 @@ private:
 
     // The bucket of a triangle that needs splitting, or -1.
     int32_t classify(int32_t t) {
-        const std::size_t q = 3 * std::size_t(t);
-        const int32_t i0 = m_.tv[q], i1 = m_.tv[q + 1], i2 = m_.tv[q + 2];
+        const int32_t* r = m_.tv.data() + 3 * std::size_t(t);
+        const int32_t i0 = r[0], i1 = r[1], i2 = r[2];
         const Vec2 a = m_.xy[std::size_t(i0)], b = m_.xy[std::size_t(i1)], c = m_.xy[std::size_t(i2)];
         const Vec2 ab = b - a, bc = c - b, ca = a - c;
         const double l2 = dot(ab, ab), l0 = dot(bc, bc), l1 = dot(ca, ca);
@@ -103,11 +114,11 @@ private:
         if (size_.uniform()) {
             h = size_.uniform_size();
         } else {
-            h = std::fmin(vertex_size(i0), std::fmin(vertex_size(i1), vertex_size(i2)));
+            h = min2(vertex_size(i0), min2(vertex_size(i1), vertex_size(i2)));
             // The vertices may all sit where the metric is coarse while it is fine inside.
-            if (!(prod > alpha2_ * h * h * den)) h = std::fmin(h, size_.at((1.0 / 3) * (a + b + c)));
+            if (!(prod > alpha2_ * h * h * den)) h = min2(h, size_.at((1.0 / 3) * (a + b + c)));
         }
-        const double lmin = std::fmin(l0, std::fmin(l1, l2));
+        const double lmin = min2(l0, min2(l1, l2));
         const bool skinny = prod > beta2_ * lmin * den;
         const double limit = alpha2_ * h * h * den;
         if (skinny) {
@@ -123,9 +134,9 @@ private:
             return kSkinny;
         }
         if (!(prod > limit)) return -1;
-        if (std::getenv("CB_LIFO")) return 0;
-        int32_t octave = std::ilogb(prod / limit);
-        return octave < 0 ? 0 : octave > kSkinny - 1 ? kSkinny - 1 : octave;
+        if (!(prod > kCoarse * limit)) return 0;
+        int32_t octave = std::ilogb(prod / limit) - kCoarseOctave + 1;
+        return octave < 1 ? 1 : octave > kSkinny - 1 ? kSkinny - 1 : octave;
     }
 
     bool lost_cause(int32_t u, int32_t v) const {
@@ -146,14 +157,13 @@ private:
     }
 
     bool segment_wants_split(int32_t h) const {
-        const int32_t t = h / 3, i = h - 3 * t;
-        const int32_t u = m_.vertex(t, next3(i)), v = m_.vertex(t, prev3(i));
+        const int32_t u = m_.origin(h), v = m_.dest(h);
         const Vec2 pu = m_.at(u), pv = m_.at(v);
-        if (encroaches(pu, pv, m_.at(m_.vertex(t, i)))) return true;
-        const int32_t g = m_.tn[std::size_t(h)];
-        if (g >= 0 && encroaches(pu, pv, m_.at(m_.vertex(g / 3, g % 3)))) return true;
+        if (encroaches(pu, pv, m_.at(m_.apex(h)))) return true;
+        const int32_t g = m_.twin(h);
+        if (g >= 0 && encroaches(pu, pv, m_.at(m_.apex(g)))) return true;
         const double hs = size_.uniform() ? size_.uniform_size()
-                                          : std::fmin(vertex_size(u), vertex_size(v));
+                                          : min2(vertex_size(u), vertex_size(v));
         const Vec2 d = pv - pu;
         return dot(d, d) > gamma2_ * hs * hs;
     }
@@ -189,9 +199,8 @@ private:
     }
 
     bool still_there(const SegmentItem& s) const {
-        const int32_t t = s.h / 3, i = s.h - 3 * t;
-        return m_.alive(t) && m_.tag[std::size_t(s.h)] >= 0 && m_.vertex(t, next3(i)) == s.u &&
-               m_.vertex(t, prev3(i)) == s.v;
+        return m_.alive(WorkMesh::tri_of(s.h)) && m_.constrained(s.h) && m_.origin(s.h) == s.u &&
+               m_.dest(s.h) == s.v;
     }
 
     // --- insertion ---
@@ -208,18 +217,19 @@ private:
         int32_t v = m_.add_vertex(p, f, seg);
         if (!size_.uniform()) vh_.push_back(size_.at(p));
         if ((++inserted_ & 1023) == 0 && progress_.active())
-            progress_.report(0.1 + 0.9 * std::fmin(0.99, double(inserted_) / estimate_));
+            progress_.report(0.1 + 0.9 * min2(0.99, double(inserted_) / estimate_));
         return v;
     }
 
     void after_fill(bool check_segments) {
+        created_total_ += int64_t(m_.created.size());
         for (int32_t t : m_.created) {
             push(t);
             if (!check_segments) continue;
             for (int32_t i = 0; i < 3; ++i) {
                 int32_t h = 3 * t + i;
-                if (m_.tag[std::size_t(h)] >= 0 && segment_wants_split(h))
-                    segments_.push_back({h, m_.vertex(t, next3(i)), m_.vertex(t, prev3(i))});
+                if (m_.constrained(h) && segment_wants_split(h))
+                    segments_.push_back({h, m_.origin(h), m_.dest(h)});
             }
         }
     }
@@ -246,9 +256,9 @@ private:
     }
 
     bool split_segment(int32_t h) {
-        const int32_t t = h / 3, i = h - 3 * t;
-        const int32_t u = m_.vertex(t, next3(i)), v = m_.vertex(t, prev3(i));
-        const int32_t s = m_.tag[std::size_t(h)];
+        const int32_t t = WorkMesh::tri_of(h);
+        const int32_t u = m_.origin(h), v = m_.dest(h);
+        const int32_t s = m_.segment_of(u, v);
         const Vec2 p = segment_split_point(u, v);
         if (p == m_.at(u) || p == m_.at(v)) {
             ++stats_.given_up;
@@ -260,8 +270,8 @@ private:
             ++stats_.given_up;
             return false;
         }
-        const int32_t g = m_.tn[std::size_t(h)];
-        if (g >= 0 && !in_circle(g / 3, p)) {
+        const int32_t g = m_.twin(h);
+        if (g >= 0 && !in_circle(WorkMesh::tri_of(g), p)) {
             ++stats_.given_up;
             return false;
         }
@@ -271,21 +281,20 @@ private:
         }
         const Segment& seg = m_.segments[std::size_t(s)];
         int32_t w = add_vertex(p, tag_is_loop(seg.owner) ? kVertexLoop : kVertexFeature, s);
-        m_.fill_cavity(w, u, v, s);
+        m_.fill_cavity(w, u, v);
         ++stats_.segment_splits;
         after_fill(true);
         return true;
     }
 
     bool in_circle(int32_t t, Vec2 p) const {
-        const std::size_t q = 3 * std::size_t(t);
-        return incircle(m_.xy[std::size_t(m_.tv[q])], m_.xy[std::size_t(m_.tv[q + 1])],
-                        m_.xy[std::size_t(m_.tv[q + 2])], p) > 0;
+        const int32_t* r = m_.tv.data() + 3 * std::size_t(t);
+        return incircle(m_.at(r[0]), m_.at(r[1]), m_.at(r[2]), p) > 0;
     }
 
     void split_triangle(int32_t t) {
-        const std::size_t q = 3 * std::size_t(t);
-        int32_t i0 = m_.tv[q], i1 = m_.tv[q + 1], i2 = m_.tv[q + 2];
+        const int32_t* r = m_.tv.data() + 3 * std::size_t(t);
+        int32_t i0 = r[0], i1 = r[1], i2 = r[2];
         // Rotate so that (i0, i1) is the shortest edge: the circumcentre is computed relative to
         // it (the most accurate choice) and the off-centre lies on its bisector.
         {
@@ -323,8 +332,7 @@ private:
             ++stats_.rejected;
             pending_.clear();
             for (int32_t h : m_.encroached) {
-                int32_t s = h / 3, i = h - 3 * s;
-                pending_.push_back({h, m_.vertex(s, next3(i)), m_.vertex(s, prev3(i))});
+                pending_.push_back({h, m_.origin(h), m_.dest(h)});
             }
             bool any = false;
             for (std::size_t k = 0; k < pending_.size(); ++k) {
@@ -340,7 +348,7 @@ private:
             return;
         }
         int32_t v = add_vertex(p, 0, -1);
-        m_.fill_cavity(v, -1, -1, -1);
+        m_.fill_cavity(v, -1, -1);
         ++stats_.triangle_splits;
         after_fill(false);
     }
@@ -374,6 +382,7 @@ private:
     double beta2_ = 0, off_ = 0, alpha2_ = 0, gamma2_ = 0;
     int64_t budget_ = 0;
     int64_t inserted_ = 0;
+    int64_t created_total_ = 0;
     double estimate_ = 1;
     RefineStats stats_;
 };

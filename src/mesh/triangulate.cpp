@@ -1,6 +1,7 @@
 // The triangulate stage's driver: input graph, Delaunay triangulation, segment recovery, exterior removal, refinement, then the TriMesh (paper §4.5).
 #include "mesh/triangulate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -15,8 +16,41 @@ namespace {
 // turns edge handles into triangle indices and segments into loop/feature tags, and undoes the
 // working scale (a power of two, so input points come back bit for bit).
 void emit(tri::WorkMesh& m, double scale, TriMesh& out) {
+    const int32_t box = m.box_first;
+    const int32_t slots = m.slots();
+    Vector<int32_t>& remap = m.mark;
+    int32_t count = 0;
+    for (int32_t t = 0; t < slots; ++t) remap[std::size_t(t)] = m.alive(t) ? count++ : -1;
+    // Tags first, while the vertex numbers still match the segments'.
+    out.edge_tags.resize(3 * std::size_t(count));
+    for (int32_t t = 0; t < slots; ++t) {
+        const int32_t d = remap[std::size_t(t)];
+        if (d < 0) continue;
+        for (int32_t i = 0; i < 3; ++i) {
+            const int32_t h = 3 * t + i;
+            out.edge_tags[3 * std::size_t(d) + std::size_t(i)] =
+                m.constrained(h) ? m.segments[std::size_t(m.segment_of(m.origin(h), m.dest(h)))].owner : kNoTag;
+        }
+    }
+    // Then triangles and neighbours compacted in place: slot d <= t, so nothing unread is overwritten.
+    for (int32_t t = 0; t < slots; ++t) {
+        const int32_t d = remap[std::size_t(t)];
+        if (d < 0) continue;
+        for (int32_t i = 0; i < 3; ++i) {
+            const std::size_t from = 3 * std::size_t(t) + std::size_t(i), to = 3 * std::size_t(d) + std::size_t(i);
+            const int32_t v = m.tv[from];
+            m.tv[to] = v < box ? v : v - 4;
+            const int32_t g = m.tn[from] >> 1;
+            m.tn[to] = g < 0 ? -1 : remap[std::size_t(g / 3)];
+        }
+    }
+    m.tv.resize(3 * std::size_t(count));
+    m.tn.resize(3 * std::size_t(count));
+    out.triangles = std::move(m.tv);
+    out.neighbours = std::move(m.tn);
+
     const Vector<int32_t>& input_owner = m.input_owner;
-    const int32_t n_in = m.input_count, box = m.box_first;
+    const int32_t n_in = m.input_count;
     const std::size_t nv = m.xy.size();
     // Vertices: [0, n_in) inputs, [box, box + 4) the box, then refinement's.
     for (std::size_t v = std::size_t(box) + 4; v < nv; ++v) {
@@ -36,36 +70,9 @@ void emit(tri::WorkMesh& m, double scale, TriMesh& out) {
         m.vseg[v] = int32_t(v) < n_in ? input_owner[v] : s >= 0 ? m.segments[std::size_t(s)].owner : kNoTag;
     }
 
-    const int32_t slots = m.slots();
-    Vector<int32_t>& remap = m.mark;
-    remap.assign(std::size_t(slots), -1);
-    int32_t count = 0;
-    for (int32_t t = 0; t < slots; ++t)
-        if (m.alive(t)) remap[std::size_t(t)] = count++;
-    for (int32_t t = 0; t < slots; ++t) {
-        int32_t d = remap[std::size_t(t)];
-        if (d < 0) continue;
-        // d <= t: the slots written have all been read already.
-        for (int32_t i = 0; i < 3; ++i) {
-            std::size_t from = 3 * std::size_t(t) + std::size_t(i), to = 3 * std::size_t(d) + std::size_t(i);
-            int32_t v = m.tv[from];
-            m.tv[to] = v < box ? v : v - 4;
-            int32_t g = m.tn[from];
-            m.tn[to] = g < 0 ? -1 : remap[std::size_t(g / 3)];
-            int32_t s = m.tag[from];
-            m.tag[to] = s < 0 ? kNoTag : m.segments[std::size_t(s)].owner;
-        }
-    }
-    m.tv.resize(3 * std::size_t(count));
-    m.tn.resize(3 * std::size_t(count));
-    m.tag.resize(3 * std::size_t(count));
-
     out.vertices = std::move(m.xy);
     out.vertex_flags = std::move(m.flags);
     out.vertex_owner = std::move(m.vseg);
-    out.triangles = std::move(m.tv);
-    out.neighbours = std::move(m.tn);
-    out.edge_tags = std::move(m.tag);
 }
 
 }  // namespace

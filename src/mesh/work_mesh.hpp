@@ -1,4 +1,4 @@
-// The triangulator's working mesh: compact triangle arrays and the Bowyer–Watson cavity, flip and walk every phase shares (paper §4.5).
+// The triangulator's working mesh: compact triangle records and the Bowyer–Watson cavity, flip and walk every phase shares (paper §4.5).
 #pragma once
 #include <cstdint>
 #include <memory_resource>
@@ -18,27 +18,33 @@ inline int32_t prev3(int32_t i) { return i == 0 ? 2 : i - 1; }
 // 90 degrees, where segments are split on concentric shells (Ruppert; Shewchuk).
 constexpr uint8_t kVertexAcute = 0x80;
 
+// Triangle slots stay below this, so that an edge handle times 2 (see WorkMesh) fits an int32.
+constexpr int64_t kMaxSlots = (int64_t(1) << 28) - 1;
+
 // An input segment after it was cut at every input vertex lying on it, so that its interior
-// holds none: the unit the refinement splits (edge tags name these while the mesh is built).
+// holds none: the unit the refinement splits.
 struct Segment {
     int32_t a = 0, b = 0;  // input vertices, in the direction of the loop or feature
     int32_t owner = 0;     // loop or feature, in the TriMesh tag encoding
 };
 
+inline int32_t encode_edge(int32_t twin, bool constrained) { return 2 * twin + (constrained ? 1 : 0); }
+
 // An edge of a cavity's boundary; the boundary is kept in counter-clockwise order.
 struct CavityEdge {
     int32_t a, b;   // vertices, the cavity on the left of a -> b
     int32_t outer;  // the handle of the same edge in the triangle outside, or -1
-    int32_t tag;    // its segment, or -1
+    int32_t constrained;
 };
 
 enum class CavityStatus { ok, encroaches, failed };
 
-// Triangles live in three parallel arrays of 3 int32 each (vertices, neighbours, tags). Edge i of
-// triangle t, opposite vertex i, runs from vertex (i+1)%3 to vertex (i+2)%3 and has the handle
-// 3t + i; neighbour entries hold the handle of the same edge seen from the other side, so no
-// search is needed to step across an edge. A free triangle has tv[3t] == -1 and is chained
-// through tn[3t].
+// Triangles are three parallel int32 arrays, the first two of which become the TriMesh's
+// triangles and neighbours in place. Edge i of triangle t, opposite tv[3t+i], runs from
+// tv[3t+(i+1)%3] to tv[3t+(i+2)%3]; its handle is 3t + i. tn[h] holds (handle of the same edge
+// in the neighbour) * 2 + (1 if the edge lies on a segment), or -2 for no neighbour and -1 for
+// no neighbour on a segment (a boundary loop): tn[h] >> 1 is the neighbour's handle or -1 and
+// tn[h] & 1 the constraint either way. A free slot has tv[3t] == -1 and chains through tn[3t].
 class WorkMesh {
 public:
     explicit WorkMesh(std::pmr::memory_resource* m);
@@ -55,11 +61,11 @@ public:
     // Per input vertex: the loop or feature it lies on (tag encoding), loops first.
     Vector<int32_t> input_owner;
 
-    Vector<int32_t> tv, tn, tag;
-    Vector<int32_t> mark;  // per triangle: stamps of cavity searches, or a phase's own state
+    Vector<int32_t> tv, tn;
+    Vector<int32_t> mark;  // per slot: stamps of cavity searches, or a phase's own state
     int32_t stamp = 0;
     int32_t free_head = -1;
-    int32_t live = 0;  // live triangles
+    int32_t live = 0;
 
     // A triangle at each vertex, maintained by fill and flip only while track_vtri is set (the
     // constraining phase needs edges by their end vertices; refinement does not).
@@ -76,10 +82,20 @@ public:
     Vector<int32_t> encroached;  // handles of constrained boundary edges the point encroaches
     int32_t open_at = -1;        // the boundary entry of a split boundary segment, or -1
 
-    int32_t slots() const { return int32_t(tv.size() / 3); }
+    int32_t slots() const { return int32_t(mark.size()); }
     bool alive(int32_t t) const { return tv[3 * std::size_t(t)] >= 0; }
     Vec2 at(int32_t v) const { return xy[std::size_t(v)]; }
     int32_t vertex(int32_t t, int32_t i) const { return tv[3 * std::size_t(t) + std::size_t(i)]; }
+    // Of an edge handle h = 3t + i: the triangle, the neighbour's handle, the constraint, the
+    // vertices it runs from and to, and the vertex opposite.
+    static int32_t tri_of(int32_t h) { return h / 3; }
+    int32_t twin(int32_t h) const { return tn[std::size_t(h)] >> 1; }
+    bool constrained(int32_t h) const { return tn[std::size_t(h)] & 1; }
+    int32_t origin(int32_t h) const { int32_t i = h % 3; return tv[std::size_t(h - i + next3(i))]; }
+    int32_t dest(int32_t h) const { int32_t i = h % 3; return tv[std::size_t(h - i + prev3(i))]; }
+    int32_t apex(int32_t h) const { return tv[std::size_t(h)]; }
+    void set_constrained(int32_t h) { tn[std::size_t(h)] |= 1; }
+    void set_twin(int32_t h, int32_t g, bool c) { tn[std::size_t(h)] = encode_edge(g, c); }
 
     int32_t add_vertex(Vec2 p, uint8_t f, int32_t seg);
     int32_t new_triangle();
@@ -95,24 +111,36 @@ public:
     // constructed points, or a point on a vertex, can get here). Nothing is modified.
     CavityStatus grow_cavity(Vec2 p, int32_t start, int32_t split_edge, bool check_encroach);
 
-    // Replaces the cavity by triangles (a, b, v) over its boundary edges. The two new edges at
-    // split_u and split_v get split_tag (the halves of a split segment; -1 for none).
-    void fill_cavity(int32_t v, int32_t split_u, int32_t split_v, int32_t split_tag);
+    // Replaces the cavity by triangles (a, b, v) over its boundary edges. With split_u >= 0 the
+    // cavity came from splitting the segment split_u split_v, and the two new edges from v to
+    // them are constrained.
+    void fill_cavity(int32_t v, int32_t split_u, int32_t split_v);
 
     // Visibility walk from triangle start to one whose closure holds p (no constraints may be
-    // in the way: used before any segment is recovered).
+    // in the way: used before any segment is recovered). -1 if p is outside the mesh.
     int32_t locate(Vec2 p, int32_t start);
 
     // Handle of the edge u -> v (the triangle on its left), or -1; needs vtri.
     int32_t find_edge(int32_t u, int32_t v) const;
 
-    // Flips the edge with handle h (its quadrilateral must be strictly convex); afterwards
-    // triangle h/3 is (a, b, d) and the other (d, c, a), where t was (a, b, c) with h opposite a.
+    // Flips the unconstrained edge h (its quadrilateral must be strictly convex). With t = h/3 =
+    // (a, b, c), h opposite a, and the other triangle (d, c, b): afterwards t = (a, b, d) and the
+    // other (d, c, a), the new edge a-d being edge 1 of both.
     void flip(int32_t h);
 
     void rebuild_vtri();
 
+    // The segment a constrained edge u-v lies on (index_segments must have run).
+    int32_t segment_of(int32_t u, int32_t v) const;
+    // Makes the segments findable by their end vertices; after recovery, when they are final.
+    void index_segments();
+
 private:
+    struct SegmentKey {
+        uint64_t key;
+        int32_t segment;
+    };
+    Vector<SegmentKey> segment_index_;
     uint32_t walk_seed_ = 0x9e3779b9u;
 };
 
@@ -136,10 +164,10 @@ private:
     double h_;
 };
 
-// Progress reports mapped into [lo, hi] of the whole stage; throws Failure(cancelled) on request.
+// Progress reports of the whole stage; throws Failure(cancelled) when the callback says stop.
 class Progress {
 public:
-    Progress(const TriangulateOptions& o) : fn_(o.progress), user_(o.progress_user) {}
+    explicit Progress(const TriangulateOptions& o) : fn_(o.progress), user_(o.progress_user) {}
     void report(double fraction);
     bool active() const { return fn_ != nullptr; }
 

@@ -272,6 +272,12 @@ int main(int argc, char** argv) {
         test_built_geometry(ctx);
         test_write_round_trip(ctx);
         test_examples(ctx, folder);
+        /* The peak counts from the last reset: parse once more and it must show. */
+        {
+            const char* square = "crossblock 1\nrect 0 0 1 1\n";
+            cb_geometry* g = NULL;
+            CHECK(cb_geometry_parse(ctx, square, strlen(square), "peak.cbg", CB_FORMAT_CBG, &g) == CB_OK);
+        }
         CHECK(cb_context_memory(ctx, NULL, &peak, NULL, NULL) == CB_OK);
         CHECK(peak > 0 && peak <= sizeof arena_buffer);
         cb_context_destroy(ctx);
