@@ -12,6 +12,17 @@ endif()
 option(CROSSBLOCK_BUILD_TESTS "Build the tests (needs doctest)" ON)
 set(CROSSBLOCK_WARNINGS -Wall -Wextra -Wpedantic)
 
+# The Fortran module, its tests and example, when a Fortran compiler is there.
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  enable_language(Fortran)
+  set(CROSSBLOCK_FORTRAN ON)
+else()
+  set(CROSSBLOCK_FORTRAN OFF)
+  message(STATUS "crossblock: no Fortran compiler, the Fortran module is not built or tested")
+endif()
+
 file(GLOB CROSSBLOCK_SOURCES CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp)
 add_library(crossblock STATIC ${CROSSBLOCK_SOURCES})
 add_library(crossblock::crossblock ALIAS crossblock)
@@ -26,6 +37,29 @@ add_executable(crossblock_cli examples/cli/main.cpp)
 set_target_properties(crossblock_cli PROPERTIES OUTPUT_NAME crossblock)
 target_link_libraries(crossblock_cli PRIVATE crossblock)
 target_compile_options(crossblock_cli PRIVATE ${CROSSBLOCK_WARNINGS})
+
+# The examples an integrator reads first (examples/c, examples/fortran).
+add_executable(decompose_c examples/c/decompose.c)
+set_target_properties(decompose_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                             LINKER_LANGUAGE CXX)
+target_compile_options(decompose_c PRIVATE -pedantic -Wall -Wextra -Werror)
+target_link_libraries(decompose_c PRIVATE crossblock)
+
+if(CROSSBLOCK_FORTRAN)
+  # include/crossblock.f90 as a library: crossblock.mod in modules/crossblock, crossblock linked.
+  add_library(crossblock_fortran STATIC include/crossblock.f90)
+  set_target_properties(crossblock_fortran PROPERTIES
+    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules/crossblock)
+  target_include_directories(crossblock_fortran PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/modules/crossblock)
+  target_link_libraries(crossblock_fortran PUBLIC crossblock)
+  if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
+    set(CROSSBLOCK_FORTRAN_WARNINGS -std=f2008 -Wall -Wextra)
+    target_compile_options(crossblock_fortran PRIVATE ${CROSSBLOCK_FORTRAN_WARNINGS} -Werror)
+  endif()
+  add_executable(decompose_f examples/fortran/decompose.f90)
+  target_link_libraries(decompose_f PRIVATE crossblock_fortran)
+  target_compile_options(decompose_f PRIVATE ${CROSSBLOCK_FORTRAN_WARNINGS})
+endif()
 
 if(CROSSBLOCK_BUILD_TESTS)
   enable_testing()
@@ -64,10 +98,51 @@ if(CROSSBLOCK_BUILD_TESTS)
   add_test(NAME readme_example COMMAND readme_example)
   set_tests_properties(readme_example PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"ok\"")
   add_test(NAME cli COMMAND sh tests/cli/cli_test.sh $<TARGET_FILE:crossblock_cli> WORKING_DIRECTORY ${WD})
+
+  if(CROSSBLOCK_FORTRAN)
+    add_library(fortran_checks STATIC tests/fortran/checks.f90)
+    set_target_properties(fortran_checks PROPERTIES
+      Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules/checks)
+    target_include_directories(fortran_checks PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/modules/checks)
+    foreach(name geometry errors memory results)
+      add_executable(fortran_${name} tests/fortran/test_${name}.f90)
+      set_target_properties(fortran_${name} PROPERTIES
+        Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules/${name})
+      target_link_libraries(fortran_${name} PRIVATE crossblock_fortran fortran_checks)
+      if(CROSSBLOCK_FORTRAN_WARNINGS)
+        target_compile_options(fortran_${name} PRIVATE ${CROSSBLOCK_FORTRAN_WARNINGS} -Wno-compare-reals)
+      endif()
+      add_test(NAME fortran_${name} COMMAND fortran_${name} examples/geometries WORKING_DIRECTORY ${WD})
+    endforeach()
+    add_executable(fortran_error_stop tests/fortran/error_stop.f90)
+    target_link_libraries(fortran_error_stop PRIVATE crossblock_fortran)
+    add_test(NAME fortran_error_stop
+             COMMAND sh tests/fortran/error_stop.sh $<TARGET_FILE:fortran_error_stop> WORKING_DIRECTORY ${WD})
+    add_executable(fortran_readme tests/fortran/readme.f90)
+    target_link_libraries(fortran_readme PRIVATE crossblock_fortran)
+    add_test(NAME fortran_readme COMMAND fortran_readme WORKING_DIRECTORY ${WD})
+    set_tests_properties(fortran_readme PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"ok\"")
+    add_test(NAME fortran_bindings
+             COMMAND ${CMAKE_COMMAND} -E env CC=${CMAKE_C_COMPILER} FC=${CMAKE_Fortran_COMPILER}
+                     sh tests/fortran/check_bindings.sh include/crossblock.h include/crossblock.f90
+             WORKING_DIRECTORY ${WD})
+    add_test(NAME fortran_bindings_selftest
+             COMMAND ${CMAKE_COMMAND} -E env CC=${CMAKE_C_COMPILER} FC=${CMAKE_Fortran_COMPILER}
+                     sh tests/fortran/check_bindings.sh --selftest
+             WORKING_DIRECTORY ${WD})
+    add_test(NAME examples
+             COMMAND sh tests/install/run_examples.sh $<TARGET_FILE:decompose_c> $<TARGET_FILE:decompose_f>
+             WORKING_DIRECTORY ${WD})
+  else()
+    add_test(NAME examples COMMAND sh tests/install/run_examples.sh $<TARGET_FILE:decompose_c>
+             WORKING_DIRECTORY ${WD})
+  endif()
 endif()
 
 # The same layout as `make install`, with the same package file (lib/, include/, bin/).
 install(TARGETS crossblock ARCHIVE DESTINATION lib)
 install(TARGETS crossblock_cli RUNTIME DESTINATION bin)
-install(FILES include/crossblock.h DESTINATION include)
+# The Fortran module as source: .mod files are compiler-specific, so users compile it
+# (crossblockConfig.cmake does, as crossblock::fortran, in a project with Fortran enabled).
+install(FILES include/crossblock.h include/crossblock.f90 DESTINATION include)
 install(FILES cmake/crossblockConfig.cmake DESTINATION lib/cmake/crossblock)

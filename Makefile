@@ -1,12 +1,17 @@
 # crossblock: `make` builds the library and the CLI; `make test` runs every test; `make demo`
 # runs the CLI on a built-in example. Nothing but a C++17 compiler is needed to build;
-# the tests use doctest (Debian: doctest-dev), installed here when missing.
+# the tests use doctest (Debian: doctest-dev), installed here when missing. The Fortran
+# tests use gfortran (FC); without it they are skipped, with a message.
 
 CXX      ?= g++
 CC       ?= gcc
-FC       ?= gfortran
+# make's built-in FC is f77: take gfortran unless FC was given.
+ifeq ($(origin FC),default)
+FC       := gfortran
+endif
 CXXFLAGS ?= -O2 -g
 CFLAGS   ?= -O2 -g
+FFLAGS   ?= -O2 -g
 WARN     := -Wall -Wextra -Wpedantic
 ALLCXX   := -std=c++17 $(WARN) $(CXXFLAGS) -Iinclude -Isrc
 PREFIX   ?= /usr/local
@@ -23,8 +28,21 @@ ZERO     := $(BUILD)/tests/zero_alloc
 REPLAY   := $(BUILD)/tests/fuzz_replay
 README_C := $(BUILD)/tests/readme_example
 DOCTEST  := $(firstword $(wildcard /usr/include/doctest/doctest.h /usr/local/include/doctest/doctest.h))
+EXAMPLE_C := $(BUILD)/examples/decompose_c
+EXAMPLE_F := $(BUILD)/examples/decompose_f
 
-.PHONY: all test demo fuzz install clean doctest
+# Fortran (gfortran: -J names the folder of .mod files). The module must compile warning-free.
+HAVE_FC  := $(shell command -v $(FC) 2>/dev/null)
+FDIR     := $(BUILD)/fortran
+FMODULE  := $(FDIR)/crossblock.o
+FSTD     := -std=f2008 -Wall -Wextra
+# A Fortran program links the C++ library with the C++ runtime, and its sanitizers if any.
+FLIBS    := $(LIB) -lstdc++ -lm $(filter -fsanitize=%,$(CXXFLAGS))
+F_TESTS  := $(FDIR)/test_geometry $(FDIR)/test_errors $(FDIR)/test_memory $(FDIR)/test_results \
+            $(FDIR)/error_stop $(FDIR)/readme
+FORTRAN  := $(if $(HAVE_FC),$(FMODULE) $(F_TESTS) $(EXAMPLE_F))
+
+.PHONY: all test demo bench fuzz install clean doctest
 
 all: $(LIB) $(CLI)
 
@@ -71,23 +89,73 @@ $(REPLAY): fuzz/replay.cpp fuzz/fuzz_geometry.cpp $(LIB)
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALLCXX) fuzz/replay.cpp fuzz/fuzz_geometry.cpp $(LIB) -o $@
 
-test: $(UNIT) $(CAPI_C) $(ZERO) $(REPLAY) $(README_C) $(CLI)
+# The examples: C99 like the header; run by tests/install/run_examples.sh.
+$(EXAMPLE_C): examples/c/decompose.c include/crossblock.h $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -pedantic -Wall -Wextra -Werror $(CFLAGS) -Iinclude -c $< -o $@.o
+	$(CXX) $(CXXFLAGS) $@.o $(LIB) -o $@
+
+# The Fortran module (include/crossblock.f90) and the programs that use it.
+$(FMODULE): include/crossblock.f90
+	@mkdir -p $(FDIR)
+	$(FC) $(FSTD) -Werror $(FFLAGS) -J$(FDIR) -c $< -o $@
+
+$(FDIR)/checks.o: tests/fortran/checks.f90
+	@mkdir -p $(FDIR)
+	$(FC) $(FSTD) $(FFLAGS) -J$(FDIR) -c $< -o $@
+
+$(FDIR)/test_%: tests/fortran/test_%.f90 $(FDIR)/checks.o $(FMODULE) $(LIB)
+	$(FC) $(FSTD) -Wno-compare-reals $(FFLAGS) -J$(FDIR) $< $(FDIR)/checks.o $(FMODULE) $(FLIBS) -o $@
+
+$(FDIR)/error_stop $(FDIR)/readme: $(FDIR)/%: tests/fortran/%.f90 $(FMODULE) $(LIB)
+	$(FC) $(FSTD) $(FFLAGS) -J$(FDIR) $< $(FMODULE) $(FLIBS) -o $@
+
+$(EXAMPLE_F): examples/fortran/decompose.f90 $(FMODULE) $(LIB)
+	@mkdir -p $(dir $@)
+	$(FC) $(FSTD) -Werror $(FFLAGS) -J$(FDIR) $< $(FMODULE) $(FLIBS) -o $@
+
+test: $(UNIT) $(CAPI_C) $(ZERO) $(REPLAY) $(README_C) $(CLI) $(EXAMPLE_C) $(FORTRAN)
 	$(UNIT)
 	$(CAPI_C) examples/geometries
 	$(ZERO) examples/geometries
 	$(REPLAY) fuzz/corpus fuzz/regressions
 	$(README_C) | grep -q '"status": "ok"' && echo "readme_example: 1 passed, 0 failed"
 	sh tests/cli/cli_test.sh $(CLI)
+ifneq ($(HAVE_FC),)
+	CC="$(CC)" FC="$(FC)" sh tests/fortran/check_bindings.sh include/crossblock.h include/crossblock.f90
+	CC="$(CC)" FC="$(FC)" sh tests/fortran/check_bindings.sh --selftest
+	$(FDIR)/test_geometry examples/geometries
+	$(FDIR)/test_errors examples/geometries
+	$(FDIR)/test_memory
+	$(FDIR)/test_results examples/geometries
+	sh tests/fortran/error_stop.sh $(FDIR)/error_stop
+	$(FDIR)/readme | grep -q '"status": "ok"' && echo "fortran_readme: 1 passed, 0 failed"
+	sh tests/install/run_examples.sh $(EXAMPLE_C) $(EXAMPLE_F)
+else
+	sh tests/install/run_examples.sh $(EXAMPLE_C)
+	@echo "fortran: SKIPPED, no Fortran compiler '$(FC)' (Debian: apt-get install gfortran)"
+endif
+
+# --- benchmarks (print figures; never part of the tests) ----------------------------------
+
+BENCH_SRC := $(sort $(wildcard bench/*.cpp))
+BENCH     := $(BENCH_SRC:bench/%.cpp=$(BUILD)/bench/%)
+$(BUILD)/bench/%: bench/%.cpp $(LIB)
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALLCXX) -DNDEBUG $< $(LIB) -o $@
+bench: $(BENCH)
+	@for b in $(BENCH); do echo "== $$b"; $$b; done
 
 # --- demo --------------------------------------------------------------------------------
 
 DEMO_INPUT := examples/geometries/naca0012.cbg
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
-	$(CLI) --until geometry --svg --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
+	$(CLI) --until triangulate --svg --msh --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
 	@echo
-	@echo "demo: $(DEMO_INPUT) parsed and validated (the stages after geometry are not implemented yet)"
+	@echo "demo: $(DEMO_INPUT) validated and triangulated (the stages after triangulate are not implemented yet)"
 	@echo "  picture: $(BUILD)/demo/naca0012.svg"
+	@echo "  meshes:  $(BUILD)/demo/naca0012.msh (Gmsh 4.1), $(BUILD)/demo/naca0012.vtk (legacy VTK)"
 	@echo "  report:  $(BUILD)/demo/naca0012.json"
 
 # --- fuzzing (clang, libFuzzer) -------------------------------------------------------------
@@ -106,11 +174,12 @@ install: $(LIB) $(CLI)
 	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/bin \
 	  $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/lib/cmake/crossblock
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 include/crossblock.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 include/crossblock.h include/crossblock.f90 $(DESTDIR)$(PREFIX)/include/
 	install -m 755 $(CLI) $(DESTDIR)$(PREFIX)/bin/
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|0.1.0|g' cmake/crossblock.pc.in \
 	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/crossblock.pc
 	install -m 644 cmake/crossblockConfig.cmake $(DESTDIR)$(PREFIX)/lib/cmake/crossblock/
+	@echo "installed in $(PREFIX); from Fortran, compile $(PREFIX)/include/crossblock.f90 with your compiler"
 
 clean:
 	rm -rf $(BUILD)

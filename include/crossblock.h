@@ -11,7 +11,8 @@
  *
  * Conventions
  *   - Every function returns a cb_status; CB_OK is 0. On failure, cb_context_errmsg()
- *     gives the message of the failed call; out pointers are set to NULL or left at 0.
+ *     gives the message of the failed call (at most 511 bytes); a function that creates
+ *     a handle or a text sets it to NULL, and every other out value is left unchanged.
  *   - Handles: cb_context owns everything. A cb_geometry or cb_result lives in its
  *     context's arena until cb_context_reset() or cb_context_destroy(); there is nothing
  *     to free one by one. Arrays handed back are views into the same arena, valid as
@@ -173,7 +174,8 @@ typedef struct cb_options {
     double size;                 /* > 0 overrides the geometry's target size; default 0 */
     double w1;                   /* >= 0 overrides the size weight of Eq. 14; default -1 */
     double w2;                   /* >= 0 overrides the anisotropy weight of Eq. 14; default -1 */
-    double min_angle_deg;        /* triangulation quality bound; default 28 */
+    double min_angle_deg;        /* triangulation quality bound, in (0, 60); default 28; above
+                                    about 33 refinement may not end before max_vertices */
     int64_t max_vertices;        /* triangulation vertex budget (CB_ERR_LIMIT past it); default 50000000 */
     cb_progress_fn progress;     /* NULL: no progress reports; default NULL */
     void* progress_user;         /* passed to progress */
@@ -299,7 +301,7 @@ typedef struct cb_result cb_result;
  * Runs the pipeline on g (validating it first if needed) up to options->until, and
  * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
  * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
- * result; in this version that is every stage after CB_STAGE_GEOMETRY.
+ * result; in this version that is every stage after CB_STAGE_TRIANGULATE.
  * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE,
  * CB_ERR_CANCELLED, CB_ERR_LIMIT.
  */
@@ -320,6 +322,35 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
 
 /* An SVG picture of the last stage completed, as NUL-terminated text in the arena. */
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
+
+/*
+ * The mesh of the last stage as a file's text in the arena (NUL-terminated): Gmsh MSH 4.1
+ * ASCII or legacy VTK. From CB_STAGE_TRIANGULATE on (CB_ERR_USAGE before): the triangles,
+ * with MSH physical groups "domain" (the triangles), "loop_<i>" and "feature_<j>" (their
+ * edges), and VTK cell data min_angle_deg.
+ */
+cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length);
+cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length);
+
+/*
+ * The triangulation (from CB_STAGE_TRIANGULATE on; CB_ERR_USAGE before). Any out pointer
+ * may be NULL.
+ *   xy: n_vertices x 2 doubles. The input's points come first, in input order (loops, then
+ *     features) with repeated feature points merged, then the points refinement added.
+ *   triangles: n_triangles x 3 vertex indices (0-based), counter-clockwise.
+ */
+cb_status cb_result_triangles(const cb_result* r, const double** xy, int32_t* n_vertices,
+                              const int32_t** triangles, int32_t* n_triangles);
+
+/*
+ * Adjacency of the triangulation, both n_triangles x 3 int32_t, entry 3t+i for the edge of
+ * triangle t opposite its vertex i (from vertex i+1 to i+2, mod 3):
+ *   neighbours: the triangle across that edge, -1 on a boundary loop;
+ *   edge_tags: what the edge lies on: -1 nothing, L >= 0 loop L (0 the outer loop),
+ *     -2 - F feature F (so -2 is feature 0). Both triangles of a feature edge carry its tag.
+ */
+cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neighbours,
+                                       const int32_t** edge_tags);
 
 #ifdef __cplusplus
 }

@@ -13,8 +13,12 @@
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/parse.hpp"
+#include "geometry/metric.hpp"
+#include "io/mesh_files.hpp"
 #include "io/report.hpp"
 #include "io/svg.hpp"
+#include "mesh/quality.hpp"
+#include "mesh/triangulate.hpp"
 
 using namespace crossblock;
 
@@ -56,11 +60,13 @@ struct cb_geometry {
 };
 
 struct cb_result {
-    cb_context* ctx;
-    cb_geometry* geometry;
-    int32_t stage;
-    double total_ms;
-    double target_size, w1, w2;  // the geometry's, or the options' overrides
+    cb_context* ctx = nullptr;
+    cb_geometry* geometry = nullptr;
+    int32_t stage = CB_STAGE_GEOMETRY;
+    double total_ms = 0;
+    double target_size = 0, w1 = 0, w2 = 0;  // the geometry's, or the options' overrides
+    TriMesh* trimesh = nullptr;               // from CB_STAGE_TRIANGULATE on
+    double triangulate_ms = 0;
 };
 
 namespace {
@@ -531,6 +537,29 @@ bool progress(const cb_options& o, int32_t stage, double fraction) {
     return !o.progress || o.progress(o.progress_user, stage, fraction) == 0;
 }
 
+// The triangulator's progress (true: go on) through the caller's (0: go on).
+bool triangulate_progress(void* user, double fraction) {
+    return progress(*static_cast<const cb_options*>(user), CB_STAGE_TRIANGULATE, fraction);
+}
+
+void triangulate_stage(cb_result& r, const cb_options& o) {
+    Clock::time_point start = Clock::now();
+    Metric metric(r.geometry->domain, o.size);
+    TriangulateOptions t;
+    t.min_angle_deg = o.min_angle_deg;
+    t.max_vertices = o.max_vertices;
+    if (o.progress) {
+        t.progress = triangulate_progress;
+        t.progress_user = const_cast<cb_options*>(&o);
+    }
+    void* p = r.ctx->arena.allocate(sizeof(TriMesh), alignof(TriMesh));
+    r.trimesh = new (p) TriMesh(triangulate(r.geometry->domain, metric, t, &r.ctx->arena));
+    r.stage = CB_STAGE_TRIANGULATE;
+    r.triangulate_ms = ms_since(start);
+    if (!progress(o, CB_STAGE_TRIANGULATE, 1.0))
+        throw Failure(Status::cancelled, {}, "cancelled by the progress callback after triangulate");
+}
+
 }  // namespace
 
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
@@ -552,18 +581,24 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         if (!d.validated) validate_domain(d);
         if (!progress(o, CB_STAGE_GEOMETRY, 1.0))
             throw Failure(Status::cancelled, {}, "cancelled by the progress callback after geometry");
-        if (o.until > CB_STAGE_GEOMETRY) {
+        void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
+        cb_result* run = new (p) cb_result;
+        run->ctx = ctx;
+        run->geometry = g;
+        run->target_size = o.size > 0 ? o.size : d.target_size;
+        run->w1 = o.w1 >= 0 ? o.w1 : d.w1;
+        run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
+        if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
+        if (o.until > CB_STAGE_TRIANGULATE) {
             char message[Failure::kMessageCapacity];
             std::snprintf(message, sizeof message,
-                          "the %s stage is not implemented in crossblock %s (stop at the geometry "
-                          "stage: until = CB_STAGE_GEOMETRY, or --until geometry)",
-                          kStageNames[CB_STAGE_TRIANGULATE], kVersionString);
+                          "the %s stage is not implemented in crossblock %s (stop at the "
+                          "triangulate stage: until = CB_STAGE_TRIANGULATE, or --until triangulate)",
+                          kStageNames[CB_STAGE_FIELD], kVersionString);
             throw Failure(Status::not_implemented, {}, message);
         }
-        void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
-        r = new (p) cb_result{ctx, g, CB_STAGE_GEOMETRY, 0, o.size > 0 ? o.size : d.target_size,
-                              o.w1 >= 0 ? o.w1 : d.w1, o.w2 >= 0 ? o.w2 : d.w2};
-        r->total_ms = d.parse_ms + ms_since(start);
+        run->total_ms = d.parse_ms + ms_since(start);
+        r = run;
     });
     if (s == CB_OK) *out = r;
     return s;
@@ -594,13 +629,67 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
         run.target_size = r->target_size;
         run.w1 = r->w1;
         run.w2 = r->w2;
+        run.trimesh = r->trimesh;
+        run.triangulate_ms = r->triangulate_ms;
         write_report(run, out);
     });
 }
 
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
-    return render(r->ctx, svg, length, "cb_result_svg: svg is NULL",
-                  [&](std::pmr::string& out) { write_geometry_svg(r->geometry->domain, out); });
+    return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
+        if (r->trimesh)
+            write_trimesh_svg(r->geometry->domain, *r->trimesh, out);
+        else
+            write_geometry_svg(r->geometry->domain, out);
+    });
 }
 
+namespace {
+
+// The mesh files need a mesh: the triangulation until the quad mesh exists.
+template <class Write>
+cb_status mesh_file(cb_result* r, const char** text, size_t* length, const char* what, Write&& write) {
+    if (!r) return CB_ERR_USAGE;
+    if (!r->trimesh) {
+        if (text) *text = nullptr;
+        char message[128];
+        std::snprintf(message, sizeof message, "%s: the result has no mesh before the triangulate stage", what);
+        return usage(r->ctx, message);
+    }
+    return render(r->ctx, text, length, what,
+                  [&](std::pmr::string& out) { write(r->geometry->domain, *r->trimesh, out); });
+}
+
+}  // namespace
+
+cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
+    return mesh_file(r, msh, length, "cb_result_msh", write_trimesh_msh);
+}
+
+cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length) {
+    return mesh_file(r, vtk, length, "cb_result_vtk", write_trimesh_vtk);
+}
+
+cb_status cb_result_triangles(const cb_result* r, const double** xy, int32_t* n_vertices,
+                              const int32_t** triangles, int32_t* n_triangles) {
+    if (!r) return CB_ERR_USAGE;
+    if (!r->trimesh) return usage(r->ctx, "cb_result_triangles: the result has no triangulation");
+    clear_error(r->ctx);
+    const TriMesh& m = *r->trimesh;
+    if (xy) *xy = reinterpret_cast<const double*>(m.vertices.data());
+    if (n_vertices) *n_vertices = m.vertex_count();
+    if (triangles) *triangles = m.triangles.data();
+    if (n_triangles) *n_triangles = m.triangle_count();
+    return CB_OK;
+}
+
+cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neighbours,
+                                       const int32_t** edge_tags) {
+    if (!r) return CB_ERR_USAGE;
+    if (!r->trimesh) return usage(r->ctx, "cb_result_triangle_adjacency: the result has no triangulation");
+    clear_error(r->ctx);
+    if (neighbours) *neighbours = r->trimesh->neighbours.data();
+    if (edge_tags) *edge_tags = r->trimesh->edge_tags.data();
+    return CB_OK;
+}

@@ -1027,11 +1027,11 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     CHECK(j.get("geometry.w2") == "50");
 }
 
-TEST_CASE("capi: stages after geometry are CB_ERR_NOT_IMPLEMENTED, with no result") {
+TEST_CASE("capi: stages after triangulate are CB_ERR_NOT_IMPLEMENTED, with no result") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
     const char* names[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
-    for (int32_t until = CB_STAGE_TRIANGULATE; until <= CB_STAGE_MESH; ++until) {
+    for (int32_t until = CB_STAGE_FIELD; until <= CB_STAGE_MESH; ++until) {
         CAPTURE(std::string(names[until]));
         cb_options o;
         REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
@@ -1042,8 +1042,73 @@ TEST_CASE("capi: stages after geometry are CB_ERR_NOT_IMPLEMENTED, with no resul
         std::string message = errmsg(ctx);
         CHECK(contains(message, "not implemented"));
         // It names the first stage that does not exist, the one the run stopped at.
-        CHECK(contains(message, "triangulate"));
+        CHECK(contains(message, "field"));
     }
+}
+
+TEST_CASE("capi: until triangulate gives the triangulation, its views, report and files") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, "crossblock 1\nsize 0.1\nrect 0 0 2 1\ncircle 1 0.5 0.2\n");
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_TRIANGULATE;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    int32_t stage = -1;
+    CHECK(cb_result_stage(r, &stage) == CB_OK);
+    CHECK(stage == CB_STAGE_TRIANGULATE);
+
+    const double* xy = nullptr;
+    const int32_t* tri = nullptr;
+    int32_t nv = 0, nt = 0;
+    REQUIRE(cb_result_triangles(r, &xy, &nv, &tri, &nt) == CB_OK);
+    REQUIRE(nt > 0);
+    double area = 0;
+    for (int32_t t = 0; t < nt; ++t) {
+        for (int k = 0; k < 3; ++k) REQUIRE((tri[3 * t + k] >= 0 && tri[3 * t + k] < nv));
+        const double* a = xy + 2 * tri[3 * t];
+        const double* b = xy + 2 * tri[3 * t + 1];
+        const double* c = xy + 2 * tri[3 * t + 2];
+        double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        CHECK(twice > 0);  // counter-clockwise
+        area += 0.5 * twice;
+    }
+    double domain_area = 0;
+    REQUIRE(cb_geometry_measures(g, &domain_area, nullptr) == CB_OK);
+    CHECK(area == doctest::Approx(domain_area).epsilon(1e-9));
+
+    const int32_t* neighbours = nullptr;
+    const int32_t* tags = nullptr;
+    REQUIRE(cb_result_triangle_adjacency(r, &neighbours, &tags) == CB_OK);
+    int32_t boundary_edges = 0;
+    for (int32_t e = 0; e < 3 * nt; ++e) {
+        if (neighbours[e] < 0) {
+            ++boundary_edges;
+            CHECK(tags[e] >= 0);  // a boundary edge lies on a loop
+        }
+    }
+    CHECK(boundary_edges > 0);
+
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_report(r, &text, &length) == CB_OK);
+    CHECK(contains(text, "\"triangulation\": {\"vertices\": " + std::to_string(nv)));
+    CHECK(contains(text, "\"triangles\": " + std::to_string(nt)));
+    CHECK(contains(text, "\"triangulate\": "));
+    REQUIRE(cb_result_msh(r, &text, &length) == CB_OK);
+    CHECK(starts_with(text, "$MeshFormat\n4.1 0 8\n"));
+    CHECK(contains(text, "\"loop_1\""));
+    REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
+    CHECK(starts_with(text, "# vtk DataFile Version 3.0\n"));
+    CHECK(contains(text, "CELL_TYPES " + std::to_string(nt)));
+    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+    CHECK(contains(text, "crossblock triangulation"));
+
+    // Before the triangulation there is no mesh to hand out.
+    o.until = CB_STAGE_GEOMETRY;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    CHECK(cb_result_msh(r, &text, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_triangles(r, &xy, &nv, &tri, &nt) == CB_ERR_USAGE);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "domains.hpp"
+#include "read_domain.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/parse.hpp"
@@ -22,32 +23,13 @@ using crossblock::Failure;
 using crossblock::Status;
 using crossblock::Vec2;
 
+using cbtest::Outcome;
+using cbtest::read_into;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Outcome {
-    bool ok = false;
-    Status status = Status::ok;
-    crossblock::SourceLocation where;
-    std::string message;
-};
-
-// Parses and validates as the C API does; the domain keeps what was read even on failure.
-Outcome read_into(Domain& d, const std::string& text) {
-    Outcome r;
-    d.name = "t.cbg";
-    try {
-        crossblock::parse_cbg(d, text.data(), text.size());
-        crossblock::validate_domain(d);
-        r.ok = true;
-    } catch (const Failure& f) {
-        r.status = f.status();
-        r.where = f.where();
-        r.message = f.message();
-    }
-    return r;
-}
 
 Outcome read(const std::string& text) {
     Domain d(std::pmr::new_delete_resource());

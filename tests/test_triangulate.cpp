@@ -734,6 +734,42 @@ TEST_CASE("triangulate: small input angles (spikes, fans of features) end, and o
     }
 }
 
+TEST_CASE("triangulate: segments that cross many edges of the points' Delaunay triangulation") {
+    // Short features strewn close above and below a long one, and a hole's long side between them:
+    // the Delaunay triangulation of the points joins them across, and recovery must flip all of
+    // that away and then restore the constrained Delaunay property.
+    Rng rng(31);
+    for (int32_t k = 0; k < 60; ++k) {
+        DomainSpec s;
+        s.outer = loop_of(rectangle(0, 0, 10, 2));
+        s.holes.push_back(loop_of({{0.5, 1.5}, {9.5, 1.5}, {5, 1.52}}));
+        s.features.push_back(feature_of({{0.5, 0.5}, {9.5, 0.5}}));
+        int32_t n = rng.between(5, 40);
+        for (int32_t j = 0; j < n; ++j) {
+            double x = 0.6 + 8.8 * (j + rng.uniform(0.1, 0.9)) / n;
+            double up = rng.chance(0.5) ? 1 : -1;
+            double y0 = 0.5 + up * rng.uniform(0.001, 0.05), y1 = y0 + up * rng.uniform(0.001, 0.1);
+            s.features.push_back(feature_of({{x, y0}, {x + rng.uniform(-0.05, 0.05), y1}}));
+            if (rng.chance(0.5)) {
+                double yb = 1.5 - rng.uniform(0.001, 0.1);
+                s.features.push_back(feature_of({{x + 0.02, yb}, {x + 0.03, yb - 0.05}}));
+            }
+        }
+        s.size = rng.uniform(0.2, 1.0);
+        s = random_similar(rng, s);
+        Domain d(std::pmr::new_delete_resource());
+        std::string error;
+        bool valid = read_domain(d, cbtest::render_cbg(s), &error);
+        CAPTURE(error);
+        REQUIRE(valid);
+        for (bool refine : {false, true}) {
+            TriangulateOptions o;
+            o.refine = refine;
+            require_clean(mesh_and_check(d, o), d);
+        }
+    }
+}
+
 TEST_CASE("triangulate: other angle bounds hold too") {
     Rng rng(19);
     for (double bound : {10.0, 20.0, 25.0, 33.0}) {
@@ -849,7 +885,7 @@ TEST_CASE("triangulate: the vertex budget, cancellation, progress and bad argume
     REQUIRE(read_domain(d, "crossblock 1\nsize 0.01\nrect 0 0 1 1\n"));
     Metric metric(d);
     std::pmr::monotonic_buffer_resource arena;
-    SUBCASE("a budget too small is Status::limit") {
+    SUBCASE("a budget far too small is Status::limit, before any refinement") {
         TriangulateOptions o;
         o.max_vertices = 1000;
         try {
@@ -857,8 +893,21 @@ TEST_CASE("triangulate: the vertex budget, cancellation, progress and bad argume
             FAIL("no failure");
         } catch (const Failure& f) {
             CHECK(f.status() == Status::limit);
-            CHECK(std::strstr(f.message(), "budget") != nullptr);
+            CHECK(std::strstr(f.message(), "far over the vertex budget of 1000") != nullptr);
         }
+    }
+    SUBCASE("a budget used up during refinement is Status::limit too") {
+        TriangulateOptions o;
+        o.max_vertices = 8000;  // the mesh needs about 11800
+        try {
+            crossblock::triangulate(d, metric, o, &arena);
+            FAIL("no failure");
+        } catch (const Failure& f) {
+            CHECK(f.status() == Status::limit);
+            CHECK(std::strstr(f.message(), "vertex budget of 8000 is used up") != nullptr);
+        }
+        o.max_vertices = 13000;
+        CHECK(crossblock::triangulate(d, metric, o, &arena).vertex_count() <= 13000);
     }
     SUBCASE("progress is reported, non-decreasing, ending at 1") {
         struct Seen {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "domains.hpp"
+#include "read_domain.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/parse.hpp"
 
@@ -23,31 +24,13 @@ using cbtest::RenderedLines;
 using cbtest::RenderOptions;
 using cbtest::Rng;
 
+using cbtest::Outcome;
+using cbtest::read_into;
+
 namespace {
 
 constexpr long double kPiL = 3.141592653589793238462643383279502884L;
 
-struct Outcome {
-    bool ok = false;
-    Status status = Status::ok;
-    crossblock::SourceLocation where;
-    std::string message;
-};
-
-Outcome read_into(Domain& d, const std::string& text) {
-    Outcome r;
-    d.name = "t.cbg";
-    try {
-        crossblock::parse_cbg(d, text.data(), text.size());
-        crossblock::validate_domain(d);
-        r.ok = true;
-    } catch (const Failure& f) {
-        r.status = f.status();
-        r.where = f.where();
-        r.message = f.message();
-    }
-    return r;
-}
 
 std::vector<Vec2> points_of(const crossblock::Loop& l) { return {l.points.begin(), l.points.end()}; }
 

@@ -203,8 +203,10 @@ int main(int argc, char** argv) {
     Args a;
     int early = parse_args(argc, argv, a);
     if (early >= 0) return early;
-    if (a.options.until == CB_STAGE_GEOMETRY && (a.msh || a.vtk || a.plot3d))
-        return usage_error("%s", "--msh, --vtk and --plot3d need a stage after geometry");
+    if (a.options.until == CB_STAGE_GEOMETRY && (a.msh || a.vtk))
+        return usage_error("%s", "--msh and --vtk need a stage after geometry");
+    if (a.options.until < CB_STAGE_MESH && a.plot3d)
+        return usage_error("%s", "--plot3d writes the block-structured mesh: it needs --until mesh");
     if (!a.quiet && on_terminal()) a.options.progress = show_progress;
 
     cb_context* ctx = nullptr;
@@ -238,11 +240,17 @@ int main(int argc, char** argv) {
     bool ok = true;
     const char* text = nullptr;
     size_t length = 0;
-    if (a.svg) {
-        std::string path = output_path(a, ".svg");
-        ok = cb_result_svg(r, &text, &length) == CB_OK && write_file(path, text, length) && ok;
+    // Each file the options asked for, from the C API's text views.
+    auto export_file = [&](bool wanted, const char* ext, cb_status (*view)(cb_result*, const char**, size_t*)) {
+        if (!wanted || !ok) return;
+        std::string path = output_path(a, ext);
+        ok = view(r, &text, &length) == CB_OK && write_file(path, text, length);
+        if (!ok && text == nullptr) std::fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
         if (ok && !a.quiet) std::fprintf(stderr, "crossblock: wrote %s\n", path.c_str());
-    }
+    };
+    export_file(a.svg, ".svg", cb_result_svg);
+    export_file(a.msh, ".msh", cb_result_msh);
+    export_file(a.vtk, ".vtk", cb_result_vtk);
     if (!a.report.empty()) {
         ok = cb_result_report(r, &text, &length) == CB_OK && write_file(a.report, text, length) && ok;
         if (ok && !a.quiet && a.report != "-") std::fprintf(stderr, "crossblock: wrote %s\n", a.report.c_str());

@@ -15,6 +15,23 @@ namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
+// The characters from_chars should read. It is locale-independent but takes no '+', which
+// C's numbers may have; one sign only, though: after a skipped '+' it would take "+-1".
+struct Digits {
+    const char* first;
+    const char* last;
+    bool two_signs;
+};
+
+Digits digits_of(const Token& t) {
+    Digits d{t.text.data(), t.text.data() + t.text.size(), false};
+    if (d.first < d.last && *d.first == '+') {
+        ++d.first;
+        d.two_signs = d.first < d.last && (*d.first == '+' || *d.first == '-');
+    }
+    return d;
+}
+
 }  // namespace
 
 LineReader::LineReader(const Domain& domain, const char* text, std::size_t length)
@@ -112,13 +129,7 @@ Token LineReader::next() {
 double LineReader::number(const char* what) {
     Token t = next();
     if (t.text.empty()) fail_at(Status::parse, t.where, "expected %s (a number)", what);
-    const char* first = t.text.data();
-    const char* last = first + t.text.size();
-    // from_chars takes no '+' but C's numbers may have one; it is locale-independent.
-    // One sign only: after a '+' skipped here, from_chars would still take a '-' ("+-1").
-    bool plus = first < last && *first == '+';
-    if (plus) ++first;
-    bool signs = plus && first < last && (*first == '+' || *first == '-');
+    auto [first, last, signs] = digits_of(t);
     double value = 0;
     auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
     char quoted[256];
@@ -137,11 +148,7 @@ double LineReader::number(const char* what) {
 int64_t LineReader::integer(const char* what, int64_t min, int64_t max) {
     Token t = next();
     if (t.text.empty()) fail_at(Status::parse, t.where, "expected %s (an integer)", what);
-    const char* first = t.text.data();
-    const char* last = first + t.text.size();
-    bool plus = first < last && *first == '+';
-    if (plus) ++first;
-    bool signs = plus && first < last && (*first == '+' || *first == '-');
+    auto [first, last, signs] = digits_of(t);
     int64_t value = 0;
     auto [end, error] = std::from_chars(first, last, value);
     char quoted[256];

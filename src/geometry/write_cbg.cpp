@@ -1,25 +1,17 @@
 // Writer of format v1 (design §6): what parse_cbg reads back to the same domain, bit for bit.
-#include <charconv>
-
 #include "geometry/parse.hpp"
+#include "io/text.hpp"
 
 namespace crossblock {
 
 namespace {
 
-// Shortest text that reads back to the same double, independent of the C locale.
-void put_number(std::pmr::string& out, double v) {
-    char buffer[32];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    out.append(buffer, result.ptr);
-}
-
 void put_point(std::pmr::string& out, const char* keyword, Vec2 p) {
     out += keyword;
     out += ' ';
-    put_number(out, p.x);
+    append_number(out, p.x);
     out += ' ';
-    put_number(out, p.y);
+    append_number(out, p.y);
     out += '\n';
 }
 
@@ -30,13 +22,13 @@ void write_cbg(const Domain& d, std::pmr::string& out) {
     double size = d.size > 0 ? d.size : d.target_size;
     if (size > 0) {
         out += "size ";
-        put_number(out, size);
+        append_number(out, size);
         out += '\n';
     }
     out += "weights ";
-    put_number(out, d.w1);
+    append_number(out, d.w1);
     out += ' ';
-    put_number(out, d.w2);
+    append_number(out, d.w2);
     out += '\n';
     for (const Loop& l : d.loops) {
         out += "loop\n";
@@ -52,7 +44,7 @@ void write_cbg(const Domain& d, std::pmr::string& out) {
     for (const MetricSample& s : d.metric) {
         out += "metric ";
         for (double v : {s.at.x, s.at.y, s.h1, s.h2, s.angle_deg}) {
-            put_number(out, v);
+            append_number(out, v);
             out += ' ';
         }
         out.back() = '\n';

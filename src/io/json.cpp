@@ -1,7 +1,7 @@
 // A minimal JSON writer: strings escaped per RFC 8259, numbers in shortest round-trip form.
 #include "io/json.hpp"
+#include "io/text.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -71,16 +71,12 @@ void JsonWriter::number(const char* key, double value) {
         out_ += "null";
         return;
     }
-    char buffer[32];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    append_number(out_, value);
 }
 
 void JsonWriter::integer(const char* key, int64_t value) {
     separate(key);
-    char buffer[24];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    append_integer(out_, value);
 }
 
 void JsonWriter::boolean(const char* key, bool value) {

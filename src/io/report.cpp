@@ -3,6 +3,7 @@
 
 #include "core/version.hpp"
 #include "io/json.hpp"
+#include "mesh/quality.hpp"
 
 namespace crossblock {
 
@@ -27,8 +28,20 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     json.number("w2", run.w2);
     json.end_object();
 
+    if (run.trimesh) {
+        TriMeshQuality q = measure_quality(*run.trimesh);
+        json.begin_object("triangulation");
+        json.integer("vertices", run.trimesh->vertex_count());
+        json.integer("triangles", run.trimesh->triangle_count());
+        json.number("min_angle_deg", q.min_angle_deg);
+        json.number("max_angle_deg", q.max_angle_deg);
+        json.number("area", q.area);
+        json.end_object();
+    }
+
     json.begin_object("timings_ms");
     json.number("parse", d.parse_ms);
+    if (run.trimesh) json.number("triangulate", run.triangulate_ms);
     json.number("total", run.total_ms);
     json.end_object();
 

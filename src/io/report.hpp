@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/domain.hpp"
+#include "mesh/trimesh.hpp"
 
 namespace crossblock {
 
@@ -16,6 +17,8 @@ struct RunSummary {
     double total_ms = 0;       // parse included
     std::size_t arena_peak_bytes = 0;
     double target_size = 0, w1 = 0, w2 = 0;  // in effect: the domain's or the options'
+    const TriMesh* trimesh = nullptr;          // from the triangulate stage on
+    double triangulate_ms = 0;
 };
 
 void write_report(const RunSummary& run, std::pmr::string& out);

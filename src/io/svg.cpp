@@ -54,24 +54,26 @@ const char* corner_colour(int32_t n) {
     return colours[std::clamp(n, 0, 4)];
 }
 
-}  // namespace
-
-void write_geometry_svg(const Domain& d, std::pmr::string& out) {
-    Frame f(d);
+void open_picture(std::pmr::string& out, const Frame& f, const char* what, const Domain& d) {
     char buffer[256];
     std::snprintf(buffer, sizeof buffer,
                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                  "viewBox=\"0 0 %.0f %.0f\">\n",
-                  f.width, f.height, f.width, f.height);
+                  "viewBox=\"0 0 %.0f %.0f\">\n<title>crossblock %s: ",
+                  f.width, f.height, f.width, f.height, what);
     out += buffer;
-    out += "<title>crossblock geometry: ";
     for (char c : d.name) {
         if (c == '<') out += "&lt;";
         else if (c == '&') out += "&amp;";
         else out += c;
     }
     out += "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    out += "<path fill=\"#e8f0fa\" fill-rule=\"evenodd\" stroke=\"#1a1a1a\" stroke-width=\"1.5\" d=\"";
+}
+
+// Loops (filled, holes left empty), then features over them.
+void draw_domain(std::pmr::string& out, const Frame& f, const Domain& d, const char* fill) {
+    out += "<path fill=\"";
+    out += fill;
+    out += "\" fill-rule=\"evenodd\" stroke=\"#1a1a1a\" stroke-width=\"1.5\" d=\"";
     for (const Loop& l : d.loops) polyline(out, f, l.points, true);
     out += "\"/>\n";
     for (const Feature& feature : d.features) {
@@ -79,6 +81,10 @@ void write_geometry_svg(const Domain& d, std::pmr::string& out) {
         polyline(out, f, feature.points, false);
         out += "\"/>\n";
     }
+}
+
+void draw_corners(std::pmr::string& out, const Frame& f, const Domain& d) {
+    char buffer[256];
     for (const Corner& c : d.corners) {
         Vec2 p = d.loops[c.loop].points[c.vertex];
         std::snprintf(buffer, sizeof buffer,
@@ -88,6 +94,37 @@ void write_geometry_svg(const Domain& d, std::pmr::string& out) {
                       c.added ? " (added to a smooth hole)" : "");
         out += buffer;
     }
+}
+
+}  // namespace
+
+void write_geometry_svg(const Domain& d, std::pmr::string& out) {
+    Frame f(d);
+    open_picture(out, f, "geometry", d);
+    draw_domain(out, f, d, "#e8f0fa");
+    draw_corners(out, f, d);
+    out += "</svg>\n";
+}
+
+void write_trimesh_svg(const Domain& d, const TriMesh& m, std::pmr::string& out) {
+    Frame f(d);
+    open_picture(out, f, "triangulation", d);
+    draw_domain(out, f, d, "#f4f7fb");
+    // Each edge once: from the triangle with the lower index, or the only one.
+    out += "<path fill=\"none\" stroke=\"#8fa3b8\" stroke-width=\"0.5\" d=\"";
+    for (int32_t t = 0; t < m.triangle_count(); ++t) {
+        for (int i = 0; i < 3; ++i) {
+            int32_t other = m.neighbours[3 * t + i];
+            if (other >= 0 && other < t) continue;
+            Vec2 a = m.vertices[m.triangles[3 * t + (i + 1) % 3]];
+            Vec2 b = m.vertices[m.triangles[3 * t + (i + 2) % 3]];
+            put(out, "M%.2f %.2f", f.x(a), f.y(a));
+            put(out, "L%.2f %.2f", f.x(b), f.y(b));
+        }
+    }
+    out += "\"/>\n";
+    draw_domain(out, f, d, "none");  // the loops and features again, on top of the mesh
+    draw_corners(out, f, d);
     out += "</svg>\n";
 }
 

@@ -208,7 +208,7 @@ void remove_exterior(WorkMesh& m) {
     // its right outside; from the inside ones, whatever is reached without crossing a loop is inside.
     constexpr int32_t kUnknown = 0, kInside = 1, kOutside = 2;
     const int32_t n = m.slots();
-    std::fill(m.mark.begin(), m.mark.end(), kUnknown);
+    std::fill(m.mark.begin(), m.mark.begin() + n, kUnknown);
     Vector<int32_t> stack(m.memory);
     // 0: not on a loop; 1: on a loop, this triangle inside; 2: on a loop, this triangle outside.
     auto loop_side = [&](int32_t h) {
@@ -252,7 +252,7 @@ void remove_exterior(WorkMesh& m) {
         for (int32_t i = 0; i < 3; ++i)
             if (loop_side(3 * t + i) != 0) m.set_twin(3 * t + i, -1, true);
     }
-    std::fill(m.mark.begin(), m.mark.end(), 0);
+    std::fill(m.mark.begin(), m.mark.begin() + n, 0);
     m.stamp = 0;
 }
 

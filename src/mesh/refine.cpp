@@ -1,7 +1,6 @@
 // Delaunay refinement (Ruppert 1995, Shewchuk 1997) with Üngör's off-centres, concentric-shell segment splitting and Shewchuk's small-angle exemption, driven by the metric's size (paper §4.5).
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "core/failure.hpp"
 #include "core/predicates.hpp"
@@ -65,7 +64,24 @@ public:
             for (std::size_t v = 0; v < m_.xy.size(); ++v)
                 vh_[v] = std::size_t(v) < std::size_t(m_.input_count) ? size_.at(m_.xy[v]) : 0;
         }
-        estimate_ = estimate_vertices(area);
+        // Room for the whole mesh at once, so that nothing is copied as it grows (on the arena a
+        // moved-from block is not given back).
+        const double estimate = estimate_triangles(area);
+        // Far beyond the budget is an error now rather than after minutes of refinement.
+        if (0.5 * estimate > 3.0 * double(o.max_vertices)) {
+            char message[240];
+            std::snprintf(message, sizeof message,
+                          "triangulate: the size asks for about %.3g vertices, far over the vertex "
+                          "budget of %lld; give a larger size or raise max_vertices",
+                          0.5 * estimate, static_cast<long long>(o.max_vertices));
+            throw Failure(Status::limit, {}, message);
+        }
+        const double triangles = std::fmin(estimate, 2.0 * double(o.max_vertices));
+        const double have = double(m_.live);
+        const std::size_t want = std::size_t(1.08 * triangles + 1.1 * have) + 16;
+        m_.reserve(want / 2 + m_.xy.size(), want);
+        if (!size_.uniform()) vh_.reserve(want / 2 + m_.xy.size());
+        estimate_ = std::fmax(1.0, 0.5 * triangles);
     }
 
     RefineStats run() {
@@ -86,11 +102,6 @@ public:
             if (classify(t) < 0) continue;
             split_triangle(t);
         }
-        if (std::getenv("CB_STATS"))
-            std::fprintf(stderr, "splits %lld seg %lld rejected %lld given up %lld lost %lld created/insert %.3f\n",
-                         (long long)stats_.triangle_splits, (long long)stats_.segment_splits,
-                         (long long)stats_.rejected, (long long)stats_.given_up, (long long)stats_.lost_causes,
-                         double(created_total_) / double(stats_.triangle_splits + stats_.segment_splits));
         return stats_;
     }
 
@@ -222,7 +233,6 @@ private:
     }
 
     void after_fill(bool check_segments) {
-        created_total_ += int64_t(m_.created.size());
         for (int32_t t : m_.created) {
             push(t);
             if (!check_segments) continue;
@@ -353,22 +363,37 @@ private:
         after_fill(false);
     }
 
-    double estimate_vertices(double area) const {
-        // Triangles of edge h number about area / (sqrt(3)/4 h^2), vertices half that.
+    // Triangles of edge h number about area / (sqrt(3)/4 h^2): for a metric that varies, summed
+    // over a regular subdivision of the current triangles, with at least about a thousand samples.
+    double estimate_triangles(double area) const {
         constexpr double kEquilateral = 0.4330127018922193;
-        double triangles = 0;
         if (size_.uniform()) {
-            double h = size_.uniform_size();
-            triangles = area / (kEquilateral * h * h);
-        } else {
-            for (int32_t t = 0; t < m_.slots(); ++t) {
-                if (!m_.alive(t)) continue;
-                Vec2 a = m_.at(m_.vertex(t, 0)), b = m_.at(m_.vertex(t, 1)), c = m_.at(m_.vertex(t, 2));
-                double h = size_.at((1.0 / 3) * (a + b + c));
-                triangles += 0.5 * cross(b - a, c - a) / (kEquilateral * h * h);
-            }
+            const double h = size_.uniform_size();
+            return area / (kEquilateral * h * h);
         }
-        return std::fmax(1.0, 0.5 * triangles);
+        int32_t level = 0;
+        for (int64_t samples = m_.live; samples < 1024 && level < 5; samples *= 4) ++level;
+        const int32_t k = 1 << level;
+        const double third = 1.0 / 3, piece = 1.0 / (double(k) * double(k));
+        double triangles = 0;
+        for (int32_t t = 0; t < m_.slots(); ++t) {
+            if (!m_.alive(t)) continue;
+            const Vec2 a = m_.at(m_.vertex(t, 0)), b = m_.at(m_.vertex(t, 1)), c = m_.at(m_.vertex(t, 2));
+            const Vec2 ab = b - a, ac = c - a;
+            const double weight = 0.5 * cross(ab, ac) * piece / kEquilateral;
+            // The centroids of the k^2 similar pieces: k(k+1)/2 upright ones, k(k-1)/2 upside down.
+            for (int32_t i = 0; i < k; ++i)
+                for (int32_t j = 0; i + j < k; ++j) {
+                    for (int32_t down = 0; down < 2; ++down) {
+                        if (down && i + j + 1 >= k) continue;
+                        const double off = down ? 2 * third : third;
+                        const Vec2 q = a + ((i + off) / k) * ab + ((j + off) / k) * ac;
+                        const double h = size_.at(q);
+                        triangles += weight / (h * h);
+                    }
+                }
+        }
+        return triangles;
     }
 
     WorkMesh& m_;
@@ -382,7 +407,6 @@ private:
     double beta2_ = 0, off_ = 0, alpha2_ = 0, gamma2_ = 0;
     int64_t budget_ = 0;
     int64_t inserted_ = 0;
-    int64_t created_total_ = 0;
     double estimate_ = 1;
     RefineStats stats_;
 };

@@ -97,14 +97,8 @@ TriMesh triangulate(const Domain& domain, const Metric& metric, const Triangulat
     const tri::SizeField size(metric, scale);
     const double area = domain.area * scale * scale;
 
-    // Room for the whole result at once where its size is known, so nothing is copied as it
-    // grows (the arena never gets a moved-from block back).
-    double expected = 2.2 * double(m.input_count) + 16;
-    if (options.refine && size.uniform() && size.uniform_size() > 0)
-        expected += 1.1 * area / (0.4330127018922193 * size.uniform_size() * size.uniform_size());
-    expected = std::fmin(expected, 2.0 * double(options.max_vertices) + 16);
-    expected = std::fmin(expected, 1e9);
-    m.reserve(std::size_t(expected / 2) + std::size_t(m.input_count) + 8, std::size_t(expected));
+    // The triangulation of the input points: about 2 triangles a point (refine reserves the rest).
+    m.reserve(std::size_t(m.input_count) + 8, 2 * std::size_t(m.input_count) + 8);
 
     tri::triangulate_points(m);
     progress.report(0.04);

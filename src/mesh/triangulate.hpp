@@ -17,7 +17,9 @@ struct TriangulateOptions {
     // Refinement aims for every angle >= this (degrees, in (0, 60)). Triangles whose small
     // angle is forced by an input angle below 60 degrees are left alone, so refinement ends.
     double min_angle_deg = 28;
-    // More vertices than this (the input's included) is an error: Failure(Status::limit).
+    // More vertices than this (the input's included) is an error: Failure(Status::limit), at
+    // once when the metric's size asks for far more, else when refinement gets there. Whatever
+    // the budget, a mesh holds at most 2^28 - 1 triangles (int32 edge handles).
     int64_t max_vertices = 50000000;
     // false: the constrained Delaunay triangulation of the input points only, no refinement.
     bool refine = true;

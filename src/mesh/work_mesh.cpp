@@ -18,9 +18,13 @@ void WorkMesh::reserve(std::size_t vertices, std::size_t triangles) {
     flags.reserve(vertices);
     vseg.reserve(vertices);
     if (triangles > std::size_t(kMaxSlots)) triangles = std::size_t(kMaxSlots);
-    tv.reserve(3 * triangles);
-    tn.reserve(3 * triangles);
-    mark.reserve(triangles);
+    if (triangles > mark.size()) grow_triangles(triangles);
+}
+
+void WorkMesh::grow_triangles(std::size_t slots_wanted) {
+    tv.resize(3 * slots_wanted, -1);
+    tn.resize(3 * slots_wanted, -2);
+    mark.resize(slots_wanted, 0);
 }
 
 int32_t WorkMesh::add_vertex(Vec2 p, uint8_t f, int32_t seg) {
@@ -39,14 +43,15 @@ int32_t WorkMesh::new_triangle() {
         free_head = tn[3 * std::size_t(t)];
         return t;
     }
-    if (int64_t(mark.size()) >= kMaxSlots)
-        throw Failure(Status::limit, {}, "triangulate: more triangles than the mesh can index");
-    int32_t t = int32_t(mark.size());
-    for (int32_t i = 0; i < 3; ++i) {
-        tv.push_back(-1);
-        tn.push_back(-2);
+    if (std::size_t(slot_count) == mark.size()) {
+        if (int64_t(slot_count) >= kMaxSlots)
+            throw Failure(Status::limit, {}, "triangulate: more triangles than the mesh can index");
+        // Half as much again: on the arena a block outgrown is not given back.
+        std::size_t n = mark.size() < 64 ? 128 : mark.size() + mark.size() / 2;
+        grow_triangles(std::min(n, std::size_t(kMaxSlots)));
     }
-    mark.push_back(0);
+    int32_t t = slot_count++;
+    mark[std::size_t(t)] = 0;
     return t;
 }
 
@@ -71,6 +76,10 @@ CavityStatus WorkMesh::grow_cavity(Vec2 p, int32_t start, int32_t split_edge, bo
     stack.clear();
     encroached.clear();
     open_at = -1;
+    if (stamp > (1 << 30)) {  // long before it could overflow: start the stamps afresh
+        std::fill(mark.begin(), mark.begin() + slot_count, 0);
+        stamp = 0;
+    }
     stamp += 2;
     const int32_t in = stamp, out = stamp + 1;
     const int32_t split_twin = split_edge >= 0 ? twin(split_edge) : -2;

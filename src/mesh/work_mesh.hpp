@@ -1,4 +1,4 @@
-// The triangulator's working mesh: compact triangle records and the Bowyer–Watson cavity, flip and walk every phase shares (paper §4.5).
+// The triangulator's working mesh: compact triangle arrays and the Bowyer–Watson cavity, flip and walk every phase shares (paper §4.5).
 #pragma once
 #include <cstdint>
 #include <memory_resource>
@@ -28,6 +28,7 @@ struct Segment {
     int32_t owner = 0;     // loop or feature, in the TriMesh tag encoding
 };
 
+// A neighbour entry (see WorkMesh): the twin's handle, or -1 for none, and the constraint bit.
 inline int32_t encode_edge(int32_t twin, bool constrained) { return 2 * twin + (constrained ? 1 : 0); }
 
 // An edge of a cavity's boundary; the boundary is kept in counter-clockwise order.
@@ -39,8 +40,9 @@ struct CavityEdge {
 
 enum class CavityStatus { ok, encroaches, failed };
 
-// Triangles are three parallel int32 arrays, the first two of which become the TriMesh's
-// triangles and neighbours in place. Edge i of triangle t, opposite tv[3t+i], runs from
+// Triangles are parallel int32 arrays, tv and tn of which become the TriMesh's triangles and
+// neighbours in place (no second copy of the mesh is ever made), and no edge tag is stored: an
+// edge knows only that it lies on a segment, and which one follows from its ends (segment_of). Edge i of triangle t, opposite tv[3t+i], runs from
 // tv[3t+(i+1)%3] to tv[3t+(i+2)%3]; its handle is 3t + i. tn[h] holds (handle of the same edge
 // in the neighbour) * 2 + (1 if the edge lies on a segment), or -2 for no neighbour and -1 for
 // no neighbour on a segment (a boundary loop): tn[h] >> 1 is the neighbour's handle or -1 and
@@ -61,8 +63,11 @@ public:
     // Per input vertex: the loop or feature it lies on (tag encoding), loops first.
     Vector<int32_t> input_owner;
 
+    // The arrays are longer than the slots in use by the room kept ahead (so that making a
+    // triangle is a counter bump); only [0, slots()) means anything.
     Vector<int32_t> tv, tn;
     Vector<int32_t> mark;  // per slot: stamps of cavity searches, or a phase's own state
+    int32_t slot_count = 0;
     int32_t stamp = 0;
     int32_t free_head = -1;
     int32_t live = 0;
@@ -82,7 +87,7 @@ public:
     Vector<int32_t> encroached;  // handles of constrained boundary edges the point encroaches
     int32_t open_at = -1;        // the boundary entry of a split boundary segment, or -1
 
-    int32_t slots() const { return int32_t(mark.size()); }
+    int32_t slots() const { return slot_count; }
     bool alive(int32_t t) const { return tv[3 * std::size_t(t)] >= 0; }
     Vec2 at(int32_t v) const { return xy[std::size_t(v)]; }
     int32_t vertex(int32_t t, int32_t i) const { return tv[3 * std::size_t(t) + std::size_t(i)]; }
@@ -101,6 +106,7 @@ public:
     int32_t new_triangle();
     void free_triangle(int32_t t);
     void reserve(std::size_t vertices, std::size_t triangles);
+    void grow_triangles(std::size_t slots_wanted);
 
     // Collects the triangles whose circumcircle holds p strictly, from start outwards, never
     // across a constrained edge except split_edge (a handle of the segment p splits, or -1),

@@ -316,9 +316,9 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
-    options.until = CB_STAGE_GEOMETRY;
+    options.until = CB_STAGE_TRIANGULATE;  // the last stage that exists so far
     if (cb_decompose(ctx, g, &options, &r) != CB_OK || cb_result_stage(r, &stage) != CB_OK ||
-        stage != CB_STAGE_GEOMETRY) {
+        stage != CB_STAGE_TRIANGULATE) {
         *why = cb_context_errmsg(ctx);
         return;
     }
@@ -340,6 +340,11 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     }
     if (cb_result_svg(r, &text, &length) != CB_OK || length == 0) {
         *why = "svg";
+        return;
+    }
+    if (cb_result_msh(r, &text, &length) != CB_OK || length == 0 ||
+        cb_result_vtk(r, &text, &length) != CB_OK || length == 0) {
+        *why = "msh/vtk";
         return;
     }
     *ok = true;
@@ -371,7 +376,7 @@ struct Pool {
 };
 alignas(64) unsigned char Pool::memory[64 << 20];
 
-alignas(64) unsigned char g_fixed[4 << 20];
+alignas(64) unsigned char g_fixed[16 << 20];
 
 }  // namespace
 

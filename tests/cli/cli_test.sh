@@ -172,12 +172,16 @@ check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": 
 status=$(status_of "$TMP/mesh.json")
 message=$(head -n 1 "$ERR")
 check "mesh: failure status holds the message" same_text "$status" "$message"
-run 3 "--until triangulate" --until triangulate "$EXAMPLES/square.cbg"
-check "triangulate: names the stage" has "$ERR" "triangulate"
+run 3 "--until field" --until field "$EXAMPLES/square.cbg"
+check "field: names the stage" has "$ERR" "field"
+run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh --vtk -o "$TMP/tri" "$EXAMPLES/square_hole.cbg"
+check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
+check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
+check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GRID"
 run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
 check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
 run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
-check "--report - on failure prints the failure report" has "$OUT" '"status": "the triangulate stage is not implemented'
+check "--report - on failure prints the failure report" has "$OUT" '"status": "the field stage is not implemented'
 run 3 "surface input" --until geometry "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 

@@ -1,0 +1,83 @@
+/*
+ * decompose.c - crossblock from C, start to finish: load a geometry file, decompose it,
+ * print what was found and the JSON report. Read this first; the header crossblock.h is
+ * the manual for each call.
+ *
+ *   cc -std=c99 decompose.c $(pkg-config --cflags --libs crossblock) -o decompose
+ *   ./decompose [FILE]     FILE: .cbg (format v1) or .poly; default examples/geometries/naca0012.cbg
+ *
+ * Exit status as the crossblock command: 0 ok, 2 bad input (the message says where),
+ * 3 a stage failed, 4 out of memory.
+ */
+#include <crossblock.h>
+#include <stdio.h>
+
+int main(int argc, char** argv) {
+    const char* path = argc > 1 ? argv[1] : "examples/geometries/naca0012.cbg";
+    cb_context* ctx = NULL;
+    cb_geometry* g = NULL;
+    cb_result* r = NULL;
+    cb_options options;
+    int32_t loops = 0, features = 0, corners = 0, samples = 0, i;
+    double area = 0, size = 0;
+    const char* json = NULL;
+    cb_status status;
+
+    /* A context owns everything made in it (geometries, results, the arrays they hand out)
+       until cb_context_destroy. This one grows on the heap; cb_context_create_fixed(buffer,
+       sizeof buffer, &ctx) would use only a buffer of yours instead. */
+    if (cb_context_create(NULL, NULL, NULL, &ctx) != CB_OK) {
+        fprintf(stderr, "decompose: out of memory\n");
+        return 4;
+    }
+
+    /* Parsed and validated at once. On bad input nothing is made and the message reads
+       "file:line:column: error: ..." (cb_context_error_location gives the numbers). */
+    status = cb_geometry_load(ctx, path, &g);
+    if (status != CB_OK) {
+        fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
+        cb_context_destroy(ctx);
+        return status == CB_ERR_NOMEM ? 4 : 2;
+    }
+
+    /* What the geometry stage found. Indices are 0-based; loop 0 is the outer loop. */
+    cb_geometry_counts(g, &loops, &features, &corners, &samples);
+    cb_geometry_measures(g, &area, &size);
+    printf("%s: loops %d (holes %d), features %d, corners %d, metric samples %d\n", path,
+           (int)loops, (int)(loops - 1), (int)features, (int)corners, (int)samples);
+    printf("  area %g, target size %g\n", area, size);
+    for (i = 0; i < loops; ++i) {
+        const double* xy; /* n x 2 doubles: x0, y0, x1, y1, ... valid while the context is */
+        int32_t n;
+        cb_geometry_loop(g, i, &xy, &n);
+        printf("  loop %d: %d points from (%g, %g)%s\n", (int)i, (int)n, xy[0], xy[1],
+               i == 0 ? ", the outer loop, counter-clockwise" : ", a hole, clockwise");
+    }
+    for (i = 0; i < corners; ++i) {
+        int32_t loop, vertex, n_c;
+        double angle;
+        cb_geometry_corner(g, i, &loop, &vertex, &angle, &n_c);
+        printf("  corner %d: loop %d vertex %d, %.1f degrees, n_c = %d\n", (int)i, (int)loop,
+               (int)vertex, angle, (int)n_c);
+    }
+
+    /* The pipeline, up to options.until. This example stops after the geometry stage: the
+       later stages (triangulation, cross-field, layout, divisions, quad mesh) come in later
+       versions, and asking for one a version does not have yet returns
+       CB_ERR_NOT_IMPLEMENTED. */
+    cb_options_init(&options, sizeof options);
+    options.until = CB_STAGE_GEOMETRY;
+    status = cb_decompose(ctx, g, &options, &r);
+    if (status != CB_OK) {
+        fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
+        cb_context_destroy(ctx);
+        return status == CB_ERR_NOMEM ? 4 : 3;
+    }
+
+    /* The JSON report (keys are added, never renamed), NUL-terminated, in the arena. */
+    cb_result_report(r, &json, NULL);
+    fputs(json, stdout);
+
+    cb_context_destroy(ctx); /* frees everything at once */
+    return 0;
+}

@@ -1,0 +1,85 @@
+! decompose.f90 - crossblock from Fortran, start to finish: load a geometry file, decompose
+! it, print what was found and the JSON report. Read this first; include/crossblock.f90
+! explains the module, include/crossblock.h each call.
+!
+!   gfortran -c crossblock.f90                       ! the module, once, with your compiler
+!   gfortran decompose.f90 crossblock.o $(pkg-config --libs crossblock) -o decompose
+!   ./decompose [FILE]     FILE: .cbg (format v1) or .poly; default examples/geometries/naca0012.cbg
+!
+! Exit status as the crossblock command: 0 ok, 2 bad input (the message says where),
+! 3 a stage failed, 4 out of memory.
+program decompose
+  use, intrinsic :: iso_c_binding, only: c_double, c_int64_t, c_loc, c_sizeof
+  use, intrinsic :: iso_fortran_env, only: error_unit
+  use crossblock
+  implicit none
+
+  ! Every byte the library uses comes from this array, which the program owns (8 MiB): no
+  ! heap at all. It must stay untouched until cbf_context_destroy. (cbf_context_create(ctx)
+  ! would grow on the heap instead.)
+  integer(c_int64_t), target, save :: arena(1048576)
+  type(cbf_context) :: ctx
+  type(cbf_geometry) :: g
+  type(cbf_result) :: r
+  character(len=1024) :: path
+  real(c_double), allocatable :: xy(:, :)
+  real(c_double) :: area, target_size, angle
+  integer :: ierr, loops, features, corners, samples, i, loop, vertex, n_c
+
+  path = "examples/geometries/naca0012.cbg"
+  if (command_argument_count() >= 1) call get_command_argument(1, path)
+
+  ! Without ierr= a failing call stops the program with its message; with ierr= it returns
+  ! the status (CB_OK = 0) and cbf_context_errmsg(ctx) says what went wrong.
+  call cbf_context_create_fixed(ctx, c_loc(arena), c_sizeof(arena))
+
+  ! Parsed and validated at once; the trailing blanks of path do not matter. On bad input
+  ! nothing is made and the message reads "file:line:column: error: ..."
+  ! (cbf_context_error_location gives the numbers).
+  call cbf_geometry_load(ctx, path, g, ierr)
+  if (ierr /= CB_OK) then
+    write (error_unit, '(a)') cbf_context_errmsg(ctx)
+    if (ierr == CB_ERR_NOMEM) stop 4
+    stop 2
+  end if
+
+  ! What the geometry stage found. In the Fortran module numbers are 1-based: loop 1 is the
+  ! outer loop; coordinates come as xy(2, n), point i at xy(:, i).
+  call cbf_geometry_counts(g, loops, features, corners, samples)
+  call cbf_geometry_measures(g, area, target_size)
+  write (*, '(a,": loops ",i0," (holes ",i0,"), features ",i0,", corners ",i0,", metric samples ",i0)') &
+      trim(path), loops, loops - 1, features, corners, samples
+  write (*, '(a,g0.6,a,g0.6)') "  area ", area, ", target size ", target_size
+  do i = 1, loops
+    call cbf_geometry_loop(g, i, xy)
+    if (i == 1) then
+      write (*, '(a,i0,a,i0,a,g0.6,a,g0.6,a)') "  loop ", i, ": ", size(xy, 2), " points from (", &
+          xy(1, 1), ", ", xy(2, 1), "), the outer loop, counter-clockwise"
+    else
+      write (*, '(a,i0,a,i0,a,g0.6,a,g0.6,a)') "  loop ", i, ": ", size(xy, 2), " points from (", &
+          xy(1, 1), ", ", xy(2, 1), "), a hole, clockwise"
+    end if
+  end do
+  do i = 1, corners
+    call cbf_geometry_corner(g, i, loop, vertex, angle, n_c)
+    write (*, '(a,i0,a,i0,a,i0,a,f0.1,a,i0)') "  corner ", i, ": loop ", loop, " vertex ", vertex, &
+        ", ", angle, " degrees, n_c = ", n_c
+  end do
+
+  ! The pipeline, up to until= (default: every stage). This example stops after the geometry
+  ! stage: the later stages (triangulation, cross-field, layout, divisions, quad mesh) come
+  ! in later versions, and asking for one a version does not have yet returns
+  ! CB_ERR_NOT_IMPLEMENTED.
+  call cbf_decompose(ctx, g, r, until=CB_STAGE_GEOMETRY, ierr=ierr)
+  if (ierr /= CB_OK) then
+    write (error_unit, '(a)') cbf_context_errmsg(ctx)
+    if (ierr == CB_ERR_NOMEM) stop 4
+    stop 3
+  end if
+
+  ! The JSON report (keys are added, never renamed), as a string of its own length.
+  write (*, '(a)', advance="no") cbf_result_report(r)
+
+  call cbf_context_destroy(ctx) ! everything made in the context goes at once
+  deallocate(xy)                ! and the program's own copy of the last loop
+end program decompose

@@ -1,0 +1,134 @@
+// Gmsh MSH 4.1 ASCII writer (the format of Gmsh's reference manual, "MSH file format" version 4.1).
+#include <algorithm>
+#include <cmath>
+
+#include "io/mesh_files.hpp"
+#include "io/text.hpp"
+
+namespace crossblock {
+
+namespace {
+
+constexpr int kLine = 1, kTriangle = 2;  // MSH element types
+
+// One line element: an edge on a loop or a feature, as the curve entity it belongs to.
+struct TaggedEdge {
+    int32_t curve;  // 1-based entity tag: loops first, then features
+    int32_t a, b;
+};
+
+void put_line(std::pmr::string& out, std::initializer_list<int64_t> values) {
+    bool first = true;
+    for (int64_t v : values) {
+        if (!first) out += ' ';
+        first = false;
+        append_integer(out, v);
+    }
+    out += '\n';
+}
+
+// Loop and feature edges, each once, in the direction that has the domain on its left,
+// grouped by curve (a counting sort: std::stable_sort would take a buffer from the heap).
+Vector<TaggedEdge> tagged_edges(const Domain& d, const TriMesh& m, std::pmr::memory_resource* r) {
+    int32_t loops = int32_t(d.loops.size());
+    int32_t curves = loops + int32_t(d.features.size());
+    Vector<TaggedEdge> found(r);
+    for (int32_t t = 0; t < m.triangle_count(); ++t) {
+        for (int i = 0; i < 3; ++i) {
+            int32_t tag = m.edge_tags[3 * t + i];
+            if (tag == kNoTag) continue;
+            int32_t other = m.neighbours[3 * t + i];
+            if (other >= 0 && other < t) continue;  // a feature edge: written from one side
+            int32_t curve = tag_is_loop(tag) ? tag_loop(tag) + 1 : loops + tag_feature(tag) + 1;
+            found.push_back({curve, m.triangles[3 * t + (i + 1) % 3], m.triangles[3 * t + (i + 2) % 3]});
+        }
+    }
+    Vector<int64_t> start(std::size_t(curves) + 2, 0, r);
+    for (const TaggedEdge& e : found) ++start[std::size_t(e.curve) + 1];
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    Vector<TaggedEdge> edges(found.size(), TaggedEdge{}, r);
+    for (const TaggedEdge& e : found) edges[std::size_t(start[std::size_t(e.curve)]++)] = e;
+    return edges;
+}
+
+void put_box(std::pmr::string& out, const Vector<Vec2>& points) {
+    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+    for (Vec2 p : points) {
+        x0 = std::min(x0, p.x); y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x); y1 = std::max(y1, p.y);
+    }
+    for (double v : {x0, y0, 0.0, x1, y1, 0.0}) {
+        append_number(out, v);
+        out += ' ';
+    }
+}
+
+}  // namespace
+
+void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out) {
+    std::pmr::memory_resource* r = out.get_allocator().resource();
+    int32_t loops = int32_t(d.loops.size()), features = int32_t(d.features.size());
+    int32_t curves = loops + features;
+
+    out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+
+    out += "$PhysicalNames\n";
+    append_integer(out, curves + 1);
+    out += '\n';
+    for (int32_t i = 0; i < curves; ++i) {
+        out += "1 ";
+        append_integer(out, i + 1);
+        out += i < loops ? " \"loop_" : " \"feature_";
+        append_integer(out, i < loops ? i : i - loops);
+        out += "\"\n";
+    }
+    out += "2 1 \"domain\"\n$EndPhysicalNames\n";
+
+    out += "$Entities\n";
+    put_line(out, {0, curves, 1, 0});
+    for (int32_t i = 0; i < curves; ++i) {
+        append_integer(out, i + 1);
+        out += ' ';
+        put_box(out, i < loops ? d.loops[i].points : d.features[i - loops].points);
+        put_line(out, {1, i + 1, 0});  // one physical tag, no bounding points
+    }
+    out += "1 ";
+    put_box(out, d.loops[0].points);
+    out += "1 1 ";
+    append_integer(out, loops);
+    for (int32_t i = 0; i < loops; ++i) {
+        out += ' ';
+        append_integer(out, i + 1);
+    }
+    out += "\n$EndEntities\n";
+
+    // Every node in the surface's block: a reader needs no more to place the elements.
+    int64_t n = m.vertex_count();
+    out += "$Nodes\n";
+    put_line(out, {1, n, n > 0 ? 1 : 0, n});
+    put_line(out, {2, 1, 0, n});
+    for (int64_t i = 1; i <= n; ++i) put_line(out, {i});
+    for (Vec2 p : m.vertices) append_planar_point(out, p.x, p.y);
+    out += "$EndNodes\n";
+
+    Vector<TaggedEdge> edges = tagged_edges(d, m, r);
+    int64_t blocks = 1, count = int64_t(edges.size()) + m.triangle_count();
+    for (std::size_t i = 0; i < edges.size(); ++i)
+        if (i == 0 || edges[i].curve != edges[i - 1].curve) ++blocks;
+    out += "$Elements\n";
+    put_line(out, {blocks, count, count > 0 ? 1 : 0, count});
+    int64_t tag = 0;
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j].curve == edges[i].curve) ++j;
+        put_line(out, {1, edges[i].curve, kLine, int64_t(j - i)});
+        for (; i < j; ++i) put_line(out, {++tag, edges[i].a + 1, edges[i].b + 1});
+    }
+    put_line(out, {2, 1, kTriangle, m.triangle_count()});
+    for (int32_t t = 0; t < m.triangle_count(); ++t)
+        put_line(out, {++tag, m.triangles[3 * t] + 1, m.triangles[3 * t + 1] + 1,
+                       m.triangles[3 * t + 2] + 1});
+    out += "$EndElements\n";
+}
+
+}  // namespace crossblock

@@ -1,0 +1,30 @@
+// Numbers into text, shortest round-trip form and independent of the C locale: for every writer.
+#pragma once
+#include <charconv>
+#include <cstdint>
+#include <memory_resource>
+#include <string>
+
+namespace crossblock {
+
+inline void append_number(std::pmr::string& out, double v) {
+    char buffer[32];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, result.ptr);
+}
+
+inline void append_integer(std::pmr::string& out, int64_t v) {
+    char buffer[24];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, result.ptr);
+}
+
+// "x y 0\n": a point of the plane as the 3-D files want it.
+inline void append_planar_point(std::pmr::string& out, double x, double y) {
+    append_number(out, x);
+    out += ' ';
+    append_number(out, y);
+    out += " 0\n";
+}
+
+}  // namespace crossblock

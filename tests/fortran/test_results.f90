@@ -1,0 +1,343 @@
+! Results from Fortran (design §3, §7): cb_options and its defaults, cbf_decompose until the
+! geometry stage, every result accessor of this version (stage, geometry, report, SVG; the
+! triangulation, its adjacency, MSH and VTK once that stage runs), a progress callback that
+! goes on or cancels, a metric callback, the version, and the raw cb_* interfaces with their
+! 0-based indices. Run: fortran_results examples/geometries
+module callbacks
+  use, intrinsic :: iso_c_binding, only: c_double, c_f_pointer, c_int32_t, c_ptr
+  implicit none
+  private
+  public :: progress_log, log_progress, cancel_progress, metric
+
+  type, bind(C) :: progress_log
+    integer(c_int32_t) :: calls = 0
+    integer(c_int32_t) :: last_stage = -1
+    real(c_double) :: last_fraction = -1
+  end type progress_log
+
+contains
+
+  function log_progress(user, stage, fraction) bind(C) result(stop_now)
+    type(c_ptr), value :: user
+    integer(c_int32_t), value :: stage
+    real(c_double), value :: fraction
+    integer(c_int32_t) :: stop_now
+    type(progress_log), pointer :: log
+    call c_f_pointer(user, log)
+    log%calls = log%calls + 1
+    log%last_stage = stage
+    log%last_fraction = fraction
+    stop_now = 0
+  end function log_progress
+
+  function cancel_progress(user, stage, fraction) bind(C) result(stop_now)
+    type(c_ptr), value :: user
+    integer(c_int32_t), value :: stage
+    real(c_double), value :: fraction
+    integer(c_int32_t) :: stop_now
+    stop_now = log_progress(user, stage, fraction) + 1
+  end function cancel_progress
+
+  ! Finer near the axes, h1 along x.
+  function metric(user, x, y, z, h1, h2, angle_deg) bind(C) result(status)
+    type(c_ptr), value :: user
+    real(c_double), value :: x, y, z
+    real(c_double), intent(out) :: h1, h2, angle_deg
+    integer(c_int32_t) :: status
+    type(progress_log), pointer :: log
+    call c_f_pointer(user, log)
+    log%calls = log%calls + 1
+    h1 = 0.05_c_double * (1 + abs(x))
+    h2 = 0.05_c_double * (1 + abs(y))
+    angle_deg = z ! a planar domain has z = 0: h1 runs along x
+    status = 0
+  end function metric
+
+end module callbacks
+
+program test_results
+  use, intrinsic :: iso_c_binding, only: c_associated, c_char, c_double, c_f_pointer, c_funloc, &
+                                         c_int32_t, c_int64_t, c_loc, c_null_char, c_null_funptr, &
+                                         c_null_ptr, c_ptr, c_size_t, c_sizeof
+  use crossblock
+  use checks
+  use callbacks
+  implicit none
+
+  integer(c_int64_t), target, save :: buffer(131072) ! 1 MiB
+  type(cbf_context) :: ctx
+  character(len=:), allocatable :: dir
+  integer :: ierr
+
+  dir = geometry_dir()
+  call cbf_context_create_fixed(ctx, c_loc(buffer), c_sizeof(buffer), ierr)
+  call check_status(ierr, CB_OK, "create a fixed context")
+  if (ierr /= CB_OK) call finish("fortran_results")
+
+  call test_version()
+  call test_options()
+  call test_decompose_and_accessors()
+  call test_options_override()
+  call test_progress()
+  call test_metric_fn()
+  call test_triangulation()
+  call test_raw_interfaces()
+
+  call cbf_context_destroy(ctx)
+  deallocate(dir) ! a main program's allocatables outlive it: leak checkers would complain
+  call finish("fortran_results")
+
+contains
+
+  subroutine test_version()
+    call check(cbf_version_number() == CB_VERSION_NUMBER, "the library's version is the module's")
+    call check(cbf_version_string() == CB_VERSION_STRING, "the version string too")
+    call check(CB_VERSION_NUMBER == CB_VERSION_MAJOR * 10000 + CB_VERSION_MINOR * 100 + CB_VERSION_PATCH, &
+               "CB_VERSION_NUMBER from its parts")
+  end subroutine test_version
+
+  subroutine test_options()
+    type(cb_options) :: o
+    call check(o%struct_size == 0, "an uninitialised cb_options has struct_size 0")
+    call cbf_options_init(o, ierr)
+    call check_status(ierr, CB_OK, "options init")
+    call check(o%struct_size == c_sizeof(o), "struct_size is c_sizeof(options)")
+    call check(o%until == CB_STAGE_MESH, "default until: mesh")
+    call check(o%smooth_iterations == 3, "default smoothing: 3")
+    call check(o%size == 0 .and. o%w1 == -1 .and. o%w2 == -1, "default size 0, w1 -1, w2 -1")
+    call check(o%min_angle_deg == 28, "default min angle 28")
+    call check(o%max_vertices == 50000000_c_int64_t, "default max vertices 50000000")
+    call check(.not. c_associated(o%progress_user), "no progress user")
+  end subroutine test_options
+
+  subroutine test_decompose_and_accessors()
+    type(cbf_geometry) :: g, from_result
+    type(cbf_result) :: r
+    character(len=:), allocatable :: json, svg
+    real(c_double), allocatable :: a(:, :), b(:, :)
+    integer :: loops, corners, loops_r, corners_r
+    call cbf_geometry_load(ctx, dir // "/naca0012.cbg", g, ierr)
+    call check_status(ierr, CB_OK, "load naca0012")
+    call cbf_decompose(ctx, g, r, until=CB_STAGE_GEOMETRY, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose until geometry")
+    call check(c_associated(r%ptr), "a result")
+    call check(cbf_result_stage(r) == CB_STAGE_GEOMETRY, "the stage completed is geometry")
+
+    call cbf_result_geometry(r, from_result, ierr)
+    call check_status(ierr, CB_OK, "the result's geometry")
+    call cbf_geometry_counts(g, loops=loops, corners=corners)
+    call cbf_geometry_counts(from_result, loops=loops_r, corners=corners_r)
+    call check(loops == loops_r .and. corners == corners_r, "the same counts")
+    call cbf_geometry_loop(g, 2, a)
+    call cbf_geometry_loop(from_result, 2, b)
+    call check(size(a, 2) == size(b, 2), "the aerofoil has the same points")
+    if (size(a, 2) == size(b, 2)) call check(all(a == b), "bit for bit")
+
+    json = cbf_result_report(r, ierr)
+    call check_status(ierr, CB_OK, "report")
+    call check(json(1:1) == "{" .and. json(len(json) - 1:) == "}" // new_line("a"), &
+               "the report is one JSON object and a new line")
+    call check(index(json, '"status": "ok"') > 0, "status ok")
+    call check(index(json, '"crossblock_version": "' // CB_VERSION_STRING // '"') > 0, "the version")
+    call check(index(json, '"input": "' // dir // '/naca0012.cbg"') > 0, "the input")
+    call check(index(json, '"loops": 2') > 0 .and. index(json, '"corners": 5') > 0, "loops and corners")
+    call check(index(json, '"target_size": 0.1') > 0, "the target size")
+    call check(index(json, '"triangulation"') == 0, "no key for a stage that did not run")
+
+    svg = cbf_result_svg(r, ierr)
+    call check_status(ierr, CB_OK, "svg")
+    call check(index(svg, "<svg") == 1, "the picture starts with <svg")
+    call check(index(svg, "</svg>") > len(svg) - 10, "and ends with </svg>")
+    call check(len(svg) > 1000, "a picture of an aerofoil is more than 1000 characters")
+  end subroutine test_decompose_and_accessors
+
+  subroutine test_options_override()
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    type(cb_options) :: o
+    character(len=:), allocatable :: json
+    call cbf_geometry_load(ctx, dir // "/square.cbg", g)
+    call cbf_options_init(o)
+    o%until = CB_STAGE_GEOMETRY
+    o%size = 0.5_c_double
+    o%w1 = 10
+    call cbf_decompose(ctx, g, r, o, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose with options")
+    json = cbf_result_report(r)
+    call check(index(json, '"target_size": 0.5') > 0, "the size option is in the report")
+    call check(index(json, '"w1": 10') > 0, "w1 too")
+    ! until= overrides options%until.
+    o%until = CB_STAGE_MESH
+    call cbf_decompose(ctx, g, r, o, until=CB_STAGE_GEOMETRY, ierr=ierr)
+    call check_status(ierr, CB_OK, "until= overrides options%until")
+  end subroutine test_options_override
+
+  subroutine test_progress()
+    type(progress_log), target, save :: log
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    type(cb_options) :: o
+    call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
+    call cbf_options_init(o)
+    o%until = CB_STAGE_GEOMETRY
+    o%progress = c_funloc(log_progress)
+    o%progress_user = c_loc(log)
+    call cbf_decompose(ctx, g, r, o, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose with a progress callback")
+    call check(log%calls >= 1, "the callback was called")
+    call check(log%last_stage == CB_STAGE_GEOMETRY .and. log%last_fraction == 1, "geometry, done")
+    log = progress_log()
+    o%progress = c_funloc(cancel_progress)
+    call cbf_decompose(ctx, g, r, o, ierr=ierr)
+    call check_status(ierr, CB_ERR_CANCELLED, "a callback that cancels")
+    call check(log%calls == 1, "called once, then stopped")
+    call check(.not. c_associated(r%ptr), "no result")
+    call check(index(cbf_context_errmsg(ctx), "cancel") > 0, "the message says cancelled")
+    o%progress = c_null_funptr
+  end subroutine test_progress
+
+  subroutine test_metric_fn()
+    type(progress_log), target, save :: log
+    type(cbf_geometry) :: g, parsed
+    type(cbf_result) :: r
+    call cbf_geometry_create(ctx, g)
+    call cbf_geometry_add_loop(g, reshape([0d0, 0d0, 2d0, 0d0, 2d0, 1d0, 0d0, 1d0], [2, 4]))
+    call cbf_geometry_set_metric_fn(g, metric, c_loc(log), ierr)
+    call check_status(ierr, CB_OK, "set a Fortran metric function")
+    call cbf_decompose(ctx, g, r, until=CB_STAGE_GEOMETRY, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose with it (validates the built geometry)")
+    call cbf_geometry_set_metric_fn(g, ierr=ierr)
+    call check_status(ierr, CB_OK, "clear it")
+    call cbf_geometry_parse(ctx, "crossblock 1" // new_line("a") // "rect 0 0 1 1", parsed)
+    call cbf_geometry_set_metric_fn(parsed, metric, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "not on a parsed geometry")
+  end subroutine test_metric_fn
+
+  ! The triangulation with 1-based numbers: before the stage CB_ERR_USAGE; after it, if this
+  ! version implements it, a valid mesh of the domain seen from Fortran.
+  subroutine test_triangulation()
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r, geometry_only
+    real(c_double), allocatable :: xy(:, :), loop(:, :)
+    integer, allocatable :: t(:, :), nb(:, :), tags(:, :)
+    character(len=:), allocatable :: text
+    real(c_double) :: area, total, a
+    integer :: k, i, u, nt, bad_area, bad_neighbour, bad_boundary
+    call cbf_geometry_load(ctx, dir // "/feature.cbg", g)
+    call cbf_decompose(ctx, g, geometry_only, until=CB_STAGE_GEOMETRY)
+    call cbf_result_triangles(geometry_only, xy, t, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no triangles at the geometry stage")
+    call check(size(xy, 2) == 0 .and. size(t, 2) == 0, "and empty arrays")
+    call cbf_result_triangle_adjacency(geometry_only, nb, tags, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no adjacency at the geometry stage")
+    text = cbf_result_msh(geometry_only, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no MSH at the geometry stage")
+    text = cbf_result_vtk(geometry_only, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no VTK at the geometry stage")
+
+    call cbf_decompose(ctx, g, r, until=CB_STAGE_TRIANGULATE, ierr=ierr)
+    if (ierr == CB_ERR_NOT_IMPLEMENTED) then
+      call check(index(cbf_context_errmsg(ctx), "not implemented") > 0, "triangulate: not implemented yet")
+      return
+    end if
+    call check_status(ierr, CB_OK, "decompose until triangulate")
+    if (ierr /= CB_OK) return
+    call check(cbf_result_stage(r) == CB_STAGE_TRIANGULATE, "the stage completed is triangulate")
+    call cbf_result_triangles(r, xy, t, ierr)
+    call check_status(ierr, CB_OK, "triangles")
+    nt = size(t, 2)
+    call check(size(xy, 1) == 2 .and. size(t, 1) == 3 .and. nt > 0, "xy(2, nv) and triangles(3, nt)")
+    call check(all(t >= 1 .and. t <= size(xy, 2)), "vertex numbers are 1-based columns of xy")
+    call cbf_geometry_loop(g, 1, loop)
+    call check(size(xy, 2) >= size(loop, 2), "at least the input's points")
+    if (size(xy, 2) >= size(loop, 2)) call check(all(xy(:, 1:size(loop, 2)) == loop), "the input's points first")
+    call cbf_geometry_measures(g, area=area)
+    total = 0
+    bad_area = 0
+    do k = 1, nt
+      a = (xy(1, t(2, k)) - xy(1, t(1, k))) * (xy(2, t(3, k)) - xy(2, t(1, k))) &
+          - (xy(2, t(2, k)) - xy(2, t(1, k))) * (xy(1, t(3, k)) - xy(1, t(1, k)))
+      if (a <= 0) bad_area = bad_area + 1
+      total = total + a / 2
+    end do
+    call check(bad_area == 0, "every triangle counter-clockwise")
+    call check(abs(total - area) <= 1e-9_c_double * area, "the triangles cover the domain's area")
+
+    call cbf_result_triangle_adjacency(r, nb, tags, ierr)
+    call check_status(ierr, CB_OK, "adjacency")
+    call check(all(shape(nb) == [3, nt]) .and. all(shape(tags) == [3, nt]), "adjacency is (3, nt)")
+    bad_neighbour = 0
+    bad_boundary = 0
+    do k = 1, nt
+      do i = 1, 3
+        u = nb(i, k)
+        if (u < 0 .or. u > nt) then
+          bad_neighbour = bad_neighbour + 1
+        else if (u > 0) then
+          if (.not. any(nb(:, u) == k)) bad_neighbour = bad_neighbour + 1
+        else if (tags(i, k) /= 1) then
+          bad_boundary = bad_boundary + 1 ! feature.cbg has one loop: every boundary edge is on loop 1
+        end if
+      end do
+    end do
+    call check(bad_neighbour == 0, "neighbours are 1-based and mutual")
+    call check(bad_boundary == 0, "boundary edges (neighbour 0) carry loop 1")
+    call check(all(tags >= -1 .and. tags <= 1), "tags: 0, loop 1, or feature 1 as -1")
+    call check(count(tags == -1) > 0 .and. modulo(count(tags == -1), 2) == 0, &
+               "feature 1 (-1) on both triangles of each of its edges")
+
+    text = cbf_result_msh(r, ierr)
+    call check_status(ierr, CB_OK, "MSH")
+    call check(index(text, "$MeshFormat" // new_line("a") // "4.1") == 1, "MSH 4.1")
+    text = cbf_result_vtk(r, ierr)
+    call check_status(ierr, CB_OK, "VTK")
+    call check(index(text, "# vtk DataFile") == 1, "legacy VTK")
+    call check(index(cbf_result_report(r), '"triangulation"') > 0, "the report has the triangulation")
+  end subroutine test_triangulation
+
+  ! The raw layer: C's names, arguments and 0-based indices.
+  subroutine test_raw_interfaces()
+    type(c_ptr) :: g, r, xy, text, options_ptr
+    type(cb_options), target :: o
+    real(c_double), pointer :: points(:, :)
+    real(c_double), allocatable :: friendly(:, :)
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_int32_t) :: n, loops, features, corners, metric_samples, loop, vertex, n_c, stage
+    integer(c_size_t) :: length
+    real(c_double) :: angle
+    type(cbf_geometry) :: handle
+    character(len=*), parameter :: square = "crossblock 1" // achar(10) // "rect 0 0 2 1" // achar(10)
+
+    call check(cb_version_number_c() == CB_VERSION_NUMBER, "raw cb_version_number")
+    call check(c_associated(cb_version_string_c()), "raw cb_version_string")
+    call check_status(int(cb_geometry_parse(ctx%ptr, square, len(square, c_size_t), "raw.cbg" // c_null_char, &
+                                            CB_FORMAT_AUTO, g)), CB_OK, "raw parse")
+    call check_status(int(cb_geometry_counts(g, loops, features, corners, metric_samples)), CB_OK, "raw counts")
+    call check(loops == 1 .and. corners == 4, "raw counts: 1 loop, 4 corners")
+    call check_status(int(cb_geometry_loop(g, 0_c_int32_t, xy, n)), CB_OK, "raw loop 0")
+    call c_f_pointer(xy, points, [2, int(n)])
+    handle%ptr = g
+    handle%ctx = ctx%ptr
+    call cbf_geometry_loop(handle, 1, friendly)
+    call check(n == 4 .and. all(points == friendly), "raw loop 0 is friendly loop 1, (2, n) in place")
+    call check_status(int(cb_geometry_loop(g, 1_c_int32_t, xy, n)), CB_ERR_USAGE, "raw loop 1 does not exist")
+    call check_status(int(cb_geometry_corner(g, 0_c_int32_t, loop, vertex, angle, n_c)), CB_OK, "raw corner 0")
+    call check(loop == 0 .and. vertex >= 0 .and. vertex <= 3 .and. n_c == 1, "raw corner: 0-based loop, vertex")
+
+    call check_status(int(cb_options_init(o, c_sizeof(o))), CB_OK, "raw options init")
+    o%until = CB_STAGE_GEOMETRY
+    options_ptr = c_loc(o)
+    call check_status(int(cb_decompose(ctx%ptr, g, options_ptr, r)), CB_OK, "raw decompose")
+    call check_status(int(cb_result_stage(r, stage)), CB_OK, "raw stage")
+    call check(stage == CB_STAGE_GEOMETRY, "raw stage: geometry")
+    call check_status(int(cb_result_report(r, text, length)), CB_OK, "raw report")
+    call c_f_pointer(text, chars, [length + 1])
+    call check(chars(1) == "{" .and. chars(length + 1) == c_null_char, "raw report: NUL-terminated JSON")
+    call check_status(int(cb_decompose(ctx%ptr, g, c_null_ptr, r)), CB_ERR_NOT_IMPLEMENTED, &
+                      "raw decompose with NULL options: the default stages")
+    call check(.not. c_associated(r), "raw: no result")
+    call check(c_associated(cb_context_errmsg(ctx%ptr)), "raw errmsg is never NULL")
+    call check(c_associated(cb_status_string(CB_ERR_IO)), "raw status string")
+  end subroutine test_raw_interfaces
+
+end program test_results
