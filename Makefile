@@ -151,12 +151,13 @@ bench: $(BENCH)
 DEMO_INPUT := examples/geometries/naca0012.cbg
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
-	$(CLI) --until triangulate --svg --msh --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
+	$(CLI) --until field --svg --msh --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
 	@echo
-	@echo "demo: $(DEMO_INPUT) validated and triangulated (the stages after triangulate are not implemented yet)"
-	@echo "  picture: $(BUILD)/demo/naca0012.svg"
-	@echo "  meshes:  $(BUILD)/demo/naca0012.msh (Gmsh 4.1), $(BUILD)/demo/naca0012.vtk (legacy VTK)"
+	@echo "demo: $(DEMO_INPUT) validated, triangulated and given its cross-field (the stages after field are not implemented yet)"
+	@echo "  picture: $(BUILD)/demo/naca0012.svg (the crosses, singularities and corners)"
+	@echo "  meshes:  $(BUILD)/demo/naca0012.msh (Gmsh 4.1, the triangles), $(BUILD)/demo/naca0012.vtk (legacy VTK, with the field)"
 	@echo "  report:  $(BUILD)/demo/naca0012.json"
+	@echo "  field:   singularities $$(grep -o '"negative": [0-9]*, "positive": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"poincare_hopf_ok": [a-z]*' $(BUILD)/demo/naca0012.json)"
 
 # --- fuzzing (clang, libFuzzer) -------------------------------------------------------------
 

@@ -39,7 +39,8 @@
 !   - Indices are 1-BASED: loop 1 is the outer loop, feature 1, corner 1 are the first;
 !     cbf_geometry_corner gives the corner's loop and vertex 1-based too, and index arrays
 !     handed back hold 1-based numbers, 0 where C has -1 for "none" (triangles(3, nt),
-!     neighbours(3, nt); edge tags: loop L > 0, feature F as -F, 0 nothing). The raw cb_*
+!     neighbours(3, nt); edge tags: loop L > 0, feature F as -F, 0 nothing; singularity and
+!     field corner numbers, and the triangle and vertex numbers they give). The raw cb_*
 !     interfaces keep C's 0-based indices. Text positions are as in C: line and column are
 !     1-based, the byte offset is 0-based (-1 when there is none).
 !   - Coordinates are real(c_double) arrays of shape (2, n) in Fortran order: xy(1, i) and
@@ -214,6 +215,7 @@ module crossblock
             cb_geometry_measures, cb_geometry_write
   public :: cb_decompose, cb_result_stage, cb_result_geometry, cb_result_report, cb_result_svg, &
             cb_result_msh, cb_result_vtk, cb_result_triangles, cb_result_triangle_adjacency
+  public :: cb_result_field_counts, cb_result_singularity, cb_result_field_corner, cb_result_crosses
 
   interface
     ! --- version, status
@@ -492,6 +494,45 @@ module crossblock
       type(c_ptr), intent(inout) :: neighbours, edge_tags
       integer(c_int32_t) :: status
     end function cb_result_triangle_adjacency
+    ! The cross-field (from CB_STAGE_FIELD on).
+    function cb_result_field_counts(r, singularities, corners, euler_characteristic) &
+        bind(C, name="cb_result_field_counts") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), intent(inout) :: singularities, corners, euler_characteristic
+      integer(c_int32_t) :: status
+    end function cb_result_field_counts
+    ! i and triangle are 0-based.
+    function cb_result_singularity(r, i, k, x, y, z, triangle) bind(C, name="cb_result_singularity") &
+        result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: k
+      real(c_double), intent(inout) :: x, y, z
+      integer(c_int32_t), intent(inout) :: triangle
+      integer(c_int32_t) :: status
+    end function cb_result_singularity
+    ! i and vertex are 0-based.
+    function cb_result_field_corner(r, i, vertex, angle_deg, n_c) bind(C, name="cb_result_field_corner") &
+        result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: vertex
+      real(c_double), intent(inout) :: angle_deg
+      integer(c_int32_t), intent(inout) :: n_c
+      integer(c_int32_t) :: status
+    end function cb_result_field_corner
+    ! theta: n_vertices doubles; frames: n_vertices x 9 doubles (c_f_pointer to (3, 3, n_vertices)).
+    function cb_result_crosses(r, theta, frames, n_vertices) bind(C, name="cb_result_crosses") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      type(c_ptr), intent(inout) :: theta, frames
+      integer(c_int32_t), intent(inout) :: n_vertices
+      integer(c_int32_t) :: status
+    end function cb_result_crosses
   end interface
 
   ! The C library's strlen, to read NUL-terminated messages of any length.
@@ -534,6 +575,7 @@ module crossblock
             cbf_geometry_measures, cbf_geometry_write
   public :: cbf_decompose, cbf_result_stage, cbf_result_geometry, cbf_result_report, cbf_result_svg, &
             cbf_result_msh, cbf_result_vtk, cbf_result_triangles, cbf_result_triangle_adjacency
+  public :: cbf_result_field_counts, cbf_result_singularity, cbf_result_field_corner, cbf_result_crosses
 
   ! Geometry text as one string (lines separated by new_line('a')) or as an array of lines
   ! (each trimmed; a fixed-length character array read from a namelist or a file works).
@@ -1203,5 +1245,114 @@ contains
     if (present(edge_tags)) call copy_indices(pt, 3, nt, edge_tags, index_edge_tag)
     call finish(status, res%ctx, "cbf_result_triangle_adjacency", ierr, res%ptr)
   end subroutine cbf_result_triangle_adjacency
+
+  ! ------------------------------------------------------------------------ the field --
+  ! From CB_STAGE_FIELD on (CB_ERR_USAGE before). The C API's indices are 0-based; these
+  ! wrappers take and give 1-BASED numbers: singularity 1 and corner 1 are the first, and a
+  ! triangle or vertex is a column of cbf_result_triangles' triangles or xy.
+
+  ! How many singularities and field corners there are, and the Euler characteristic chi of
+  ! the surface cut open along its features (1 for a disk, 0 for an annulus). Poincare-Hopf
+  ! holds on every result: -sum(k) + sum over the corners of (2 - n_c) = 4 chi.
+  ! 0, 0, 0 on failure.
+  subroutine cbf_result_field_counts(res, singularities, corners, euler_characteristic, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: singularities, corners, euler_characteristic
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: s, c, e, status
+    s = 0
+    c = 0
+    e = 0
+    status = cb_result_field_counts(res%ptr, s, c, e)
+    if (present(singularities)) singularities = int(s)
+    if (present(corners)) corners = int(c)
+    if (present(euler_characteristic)) euler_characteristic = int(e)
+    call finish(status, res%ctx, "cbf_result_field_counts", ierr, res%ptr)
+  end subroutine cbf_result_field_counts
+
+  ! Singularity number i (1-BASED, in triangle order): its index k (valence - 4, so -1 is a
+  ! 3-valent node, +1 a 5-valent one), the point (x, y, z) the layout starts from (the
+  ! centroid of its triangle, z = 0 in the plane), and that triangle (1-BASED; C's 0-based
+  ! index + 1). On failure k = 0, x = y = z = 0, triangle = 0.
+  subroutine cbf_result_singularity(res, i, k, x, y, z, triangle, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: k, triangle
+    real(c_double), intent(out), optional :: x, y, z
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: ck, t, status
+    real(c_double) :: cx, cy, cz
+    ck = 0
+    t = -1
+    cx = 0
+    cy = 0
+    cz = 0
+    status = cb_result_singularity(res%ptr, int(i - 1, c_int32_t), ck, cx, cy, cz, t)
+    if (present(k)) k = int(ck)
+    if (present(x)) x = cx
+    if (present(y)) y = cy
+    if (present(z)) z = cz
+    if (present(triangle)) triangle = int(t) + 1
+    call finish(status, res%ctx, "cbf_result_singularity", ierr, res%ptr)
+  end subroutine cbf_result_singularity
+
+  ! Field corner number i (1-BASED): a boundary vertex where n_c - 1 separatrices leave the
+  ! boundary (every corner of the geometry, and wherever else n_c /= 2): the vertex (1-BASED,
+  ! a column of xy; C's 0-based index + 1), the angle inside the domain in degrees, and n_c.
+  ! On failure vertex = 0, angle_deg = 0, n_c = 0.
+  subroutine cbf_result_field_corner(res, i, vertex, angle_deg, n_c, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: vertex, n_c
+    real(c_double), intent(out), optional :: angle_deg
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: v, nc, status
+    real(c_double) :: a
+    v = -1
+    nc = 0
+    a = 0
+    status = cb_result_field_corner(res%ptr, int(i - 1, c_int32_t), v, a, nc)
+    if (present(vertex)) vertex = int(v) + 1
+    if (present(angle_deg)) angle_deg = a
+    if (present(n_c)) n_c = int(nc)
+    call finish(status, res%ctx, "cbf_result_field_corner", ierr, res%ptr)
+  end subroutine cbf_result_field_corner
+
+  ! The crosses, copied, one per vertex (1-BASED, the columns of xy):
+  !   theta(n_vertices): the cross's angle in radians, in [0, pi/2), from the frame's u;
+  !   frames(3, 3, n_vertices): the vertex's tangent frame, frames(:, 1, v) = u,
+  !     frames(:, 2, v) = v, frames(:, 3, v) = n (the normal). The cross's directions are
+  !     cos(theta + j pi/2) u + sin(theta + j pi/2) v; in the plane u, v, n are the x, y, z
+  !     axes, so theta is the angle from the x axis.
+  ! On failure both are allocated empty.
+  subroutine cbf_result_crosses(res, theta, frames, ierr)
+    type(cbf_result), intent(in) :: res
+    real(c_double), allocatable, intent(out), optional :: theta(:)
+    real(c_double), allocatable, intent(out), optional :: frames(:, :, :)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: pt, pf
+    integer(c_int32_t) :: n, status
+    real(c_double), pointer :: view_theta(:), view_frames(:, :, :)
+    pt = c_null_ptr
+    pf = c_null_ptr
+    n = 0
+    status = cb_result_crosses(res%ptr, pt, pf, n)
+    if (status /= CB_OK .or. .not. c_associated(pt) .or. .not. c_associated(pf)) n = 0
+    if (present(theta)) then
+      allocate(theta(n))
+      if (n > 0) then
+        call c_f_pointer(pt, view_theta, [int(n)])
+        theta(:) = view_theta(:)
+      end if
+    end if
+    if (present(frames)) then
+      allocate(frames(3, 3, n))
+      if (n > 0) then
+        call c_f_pointer(pf, view_frames, [3, 3, int(n)])
+        frames(:, :, :) = view_frames(:, :, :)
+      end if
+    end if
+    call finish(status, res%ctx, "cbf_result_crosses", ierr, res%ptr)
+  end subroutine cbf_result_crosses
 
 end module crossblock

@@ -301,9 +301,10 @@ typedef struct cb_result cb_result;
  * Runs the pipeline on g (validating it first if needed) up to options->until, and
  * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
  * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
- * result; in this version that is every stage after CB_STAGE_TRIANGULATE.
+ * result; in this version that is every stage after CB_STAGE_FIELD.
  * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE,
- * CB_ERR_CANCELLED, CB_ERR_LIMIT.
+ * CB_ERR_CANCELLED, CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a cross-field that
+ * fails its Poincare-Hopf check is one).
  */
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out);
 
@@ -320,14 +321,23 @@ cb_status cb_result_geometry(const cb_result* r, const cb_geometry** g);
  */
 cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
 
-/* An SVG picture of the last stage completed, as NUL-terminated text in the arena. */
+/*
+ * An SVG picture of the last stage completed, as NUL-terminated text in the arena: the
+ * loops, features and corners; after CB_STAGE_TRIANGULATE the triangles; after
+ * CB_STAGE_FIELD a cross at the vertices (at most about 6000 of them, a regular subset of
+ * a larger mesh), the singularities as dots (k = -1 blue, k = +1 red) and the field's
+ * corners as squares coloured by n_c.
+ */
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
 
 /*
  * The mesh of the last stage as a file's text in the arena (NUL-terminated): Gmsh MSH 4.1
  * ASCII or legacy VTK. From CB_STAGE_TRIANGULATE on (CB_ERR_USAGE before): the triangles,
  * with MSH physical groups "domain" (the triangles), "loop_<i>" and "feature_<j>" (their
- * edges), and VTK cell data min_angle_deg.
+ * edges), and VTK cell data min_angle_deg. From CB_STAGE_FIELD on the VTK file also has
+ * point data "cross" (a vector: the cross's first direction, unit length) and "distance"
+ * (to the nearest loop or feature), and cell data "singularity_index" (k of each triangle,
+ * 0 in a regular one). The MSH file stays the triangles.
  */
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length);
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length);
@@ -351,6 +361,41 @@ cb_status cb_result_triangles(const cb_result* r, const double** xy, int32_t* n_
  */
 cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neighbours,
                                        const int32_t** edge_tags);
+
+/*
+ * The cross-field (from CB_STAGE_FIELD on; CB_ERR_USAGE before). Any out pointer may be
+ * NULL; on failure the outs are left unchanged. Indices (i, triangle, vertex) are 0-based;
+ * an index out of range is CB_ERR_USAGE. Triangles and vertices are those of
+ * cb_result_triangles.
+ *   field_counts: the number of singularities and of field corners, and the Euler
+ *     characteristic chi of the surface cut open along its features (1 for a disk, 0 for
+ *     an annulus). Poincare-Hopf holds on every result (n_c as in paper Eq. 10):
+ *       -sum of k over the singularities + sum over the corners of (2 - n_c) = 4 chi.
+ *   singularity i: its index k, the paper's valence - 4 (k = -1 is a 3-valent node, +1 a
+ *     5-valent one); (x, y, z), the centroid of the singular triangle, where the layout
+ *     puts the singular point (z = 0 in the plane); and that triangle. In triangle order.
+ *   field_corner i: a boundary vertex where separatrices leave the boundary, n_c - 1 of
+ *     them: every corner of the geometry (cb_geometry_corner), and every other vertex of a
+ *     loop or a feature where the cross turns by other than a half turn (n_c != 2). A
+ *     point inside a feature has a fan on each side and may appear twice; a feature's
+ *     free end has one fan of 360 degrees (n_c = 4). vertex is a triangulation vertex,
+ *     angle_deg the fan's angle inside the domain in degrees, n_c the number of quarter
+ *     turns the cross makes across it (Eq. 10: round(angle / 90) wherever one cross can
+ *     honour it).
+ *   crosses: per vertex, n_vertices doubles theta (radians, in [0, pi/2)) and
+ *     n_vertices x 9 doubles frames: the vertex's tangent frame u, v, n (three 3-vectors;
+ *     n = u x v is the normal). The cross's directions are cos(theta + j pi/2) u +
+ *     sin(theta + j pi/2) v, j = 0..3. In the plane every frame is u = (1, 0, 0),
+ *     v = (0, 1, 0), n = (0, 0, 1), so theta is the angle from the x axis.
+ */
+cb_status cb_result_field_counts(const cb_result* r, int32_t* singularities, int32_t* corners,
+                                 int32_t* euler_characteristic);
+cb_status cb_result_singularity(const cb_result* r, int32_t i, int32_t* k, double* x, double* y,
+                                double* z, int32_t* triangle);
+cb_status cb_result_field_corner(const cb_result* r, int32_t i, int32_t* vertex, double* angle_deg,
+                                 int32_t* n_c);
+cb_status cb_result_crosses(const cb_result* r, const double** theta, const double** frames,
+                            int32_t* n_vertices);
 
 #ifdef __cplusplus
 }

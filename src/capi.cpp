@@ -10,6 +10,7 @@
 #include "core/arena.hpp"
 #include "core/failure.hpp"
 #include "core/version.hpp"
+#include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/parse.hpp"
@@ -37,6 +38,7 @@ static_assert(CB_MAX_LINE_LENGTH == kMaxLineLength && CB_MAX_INPUT_VERTICES == k
                   CB_MAX_METRIC_SAMPLES == kMaxMetricSamples,
               "crossblock.h limits must match geometry/limits.hpp");
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "points are handed out as n x 2 doubles");
+static_assert(sizeof(TangentFrame) == 9 * sizeof(double), "frames are handed out as n x 9 doubles");
 
 struct cb_context {
     cb_context(AllocateFn a, ReleaseFn r, void* user) : arena(a, r, user, 0), release(r), user(user) {}
@@ -67,6 +69,8 @@ struct cb_result {
     double target_size = 0, w1 = 0, w2 = 0;  // the geometry's, or the options' overrides
     TriMesh* trimesh = nullptr;               // from CB_STAGE_TRIANGULATE on
     double triangulate_ms = 0;
+    CrossField* field = nullptr;              // from CB_STAGE_FIELD on
+    double field_ms = 0;
 };
 
 namespace {
@@ -560,6 +564,22 @@ void triangulate_stage(cb_result& r, const cb_options& o) {
         throw Failure(Status::cancelled, {}, "cancelled by the progress callback after triangulate");
 }
 
+void field_stage(cb_result& r, const cb_options& o) {
+    Clock::time_point start = Clock::now();
+    Metric metric(r.geometry->domain, o.size);  // the triangulation's metric, built the same way
+    FieldOptions f;
+    f.w1 = r.w1;
+    f.w2 = r.w2;
+    f.smooth_iterations = o.smooth_iterations;
+    void* p = r.ctx->arena.allocate(sizeof(CrossField), alignof(CrossField));
+    r.field = new (p)
+        CrossField(compute_cross_field(r.geometry->domain, *r.trimesh, metric, f, &r.ctx->arena));
+    r.stage = CB_STAGE_FIELD;
+    r.field_ms = ms_since(start);
+    if (!progress(o, CB_STAGE_FIELD, 1.0))
+        throw Failure(Status::cancelled, {}, "cancelled by the progress callback after field");
+}
+
 }  // namespace
 
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
@@ -589,12 +609,13 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         run->w1 = o.w1 >= 0 ? o.w1 : d.w1;
         run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
         if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
-        if (o.until > CB_STAGE_TRIANGULATE) {
+        if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
+        if (o.until > CB_STAGE_FIELD) {
             char message[Failure::kMessageCapacity];
             std::snprintf(message, sizeof message,
                           "the %s stage is not implemented in crossblock %s (stop at the "
-                          "triangulate stage: until = CB_STAGE_TRIANGULATE, or --until triangulate)",
-                          kStageNames[CB_STAGE_FIELD], kVersionString);
+                          "field stage: until = CB_STAGE_FIELD, or --until field)",
+                          kStageNames[CB_STAGE_LAYOUT], kVersionString);
             throw Failure(Status::not_implemented, {}, message);
         }
         run->total_ms = d.parse_ms + ms_since(start);
@@ -631,6 +652,8 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
         run.w2 = r->w2;
         run.trimesh = r->trimesh;
         run.triangulate_ms = r->triangulate_ms;
+        run.field = r->field;
+        run.field_ms = r->field_ms;
         write_report(run, out);
     });
 }
@@ -638,7 +661,9 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
     return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
-        if (r->trimesh)
+        if (r->field)
+            write_field_svg(r->geometry->domain, *r->trimesh, *r->field, out);
+        else if (r->trimesh)
             write_trimesh_svg(r->geometry->domain, *r->trimesh, out);
         else
             write_geometry_svg(r->geometry->domain, out);
@@ -658,17 +683,24 @@ cb_status mesh_file(cb_result* r, const char** text, size_t* length, const char*
         return usage(r->ctx, message);
     }
     return render(r->ctx, text, length, what,
-                  [&](std::pmr::string& out) { write(r->geometry->domain, *r->trimesh, out); });
+                  [&](std::pmr::string& out) { write(r->geometry->domain, *r->trimesh, r->field, out); });
 }
 
 }  // namespace
 
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
-    return mesh_file(r, msh, length, "cb_result_msh", write_trimesh_msh);
+    // The triangles only: a CFD code reads the mesh, the field is for looking at (VTK).
+    return mesh_file(r, msh, length, "cb_result_msh",
+                     [](const Domain& d, const TriMesh& m, const CrossField*, std::pmr::string& out) {
+                         write_trimesh_msh(d, m, out);
+                     });
 }
 
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length) {
-    return mesh_file(r, vtk, length, "cb_result_vtk", write_trimesh_vtk);
+    return mesh_file(r, vtk, length, "cb_result_vtk",
+                     [](const Domain& d, const TriMesh& m, const CrossField* f, std::pmr::string& out) {
+                         write_trimesh_vtk(d, m, f, out);
+                     });
 }
 
 cb_status cb_result_triangles(const cb_result* r, const double** xy, int32_t* n_vertices,
@@ -691,5 +723,87 @@ cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neigh
     clear_error(r->ctx);
     if (neighbours) *neighbours = r->trimesh->neighbours.data();
     if (edge_tags) *edge_tags = r->trimesh->edge_tags.data();
+    return CB_OK;
+}
+
+namespace {
+
+// The field of a result, or a usage error naming the call.
+const CrossField* field_of(const cb_result* r, const char* what, cb_status* status) {
+    if (!r) {
+        *status = CB_ERR_USAGE;
+        return nullptr;
+    }
+    if (!r->field) {
+        char message[128];
+        std::snprintf(message, sizeof message, "%s: the result has no cross-field before the field stage", what);
+        *status = usage(r->ctx, message);
+        return nullptr;
+    }
+    return r->field;
+}
+
+cb_status index_error(const cb_result* r, const char* what, int32_t i, std::size_t n, const char* things) {
+    char message[160];
+    std::snprintf(message, sizeof message, "%s: index %d out of range: the field has %zu %s", what,
+                  int(i), n, things);
+    return usage(r->ctx, message);
+}
+
+}  // namespace
+
+cb_status cb_result_field_counts(const cb_result* r, int32_t* singularities, int32_t* corners,
+                                 int32_t* euler_characteristic) {
+    cb_status s = CB_OK;
+    const CrossField* f = field_of(r, "cb_result_field_counts", &s);
+    if (!f) return s;
+    clear_error(r->ctx);
+    if (singularities) *singularities = int32_t(f->singularities.size());
+    if (corners) *corners = int32_t(f->corners.size());
+    if (euler_characteristic) *euler_characteristic = f->euler_characteristic;
+    return CB_OK;
+}
+
+cb_status cb_result_singularity(const cb_result* r, int32_t i, int32_t* k, double* x, double* y,
+                                double* z, int32_t* triangle) {
+    cb_status s = CB_OK;
+    const CrossField* f = field_of(r, "cb_result_singularity", &s);
+    if (!f) return s;
+    if (i < 0 || std::size_t(i) >= f->singularities.size())
+        return index_error(r, "cb_result_singularity", i, f->singularities.size(), "singularities");
+    clear_error(r->ctx);
+    const Singularity& one = f->singularities[std::size_t(i)];
+    if (k) *k = one.k;
+    if (x) *x = one.at.x;
+    if (y) *y = one.at.y;
+    if (z) *z = one.at.z;
+    if (triangle) *triangle = one.triangle;
+    return CB_OK;
+}
+
+cb_status cb_result_field_corner(const cb_result* r, int32_t i, int32_t* vertex, double* angle_deg,
+                                 int32_t* n_c) {
+    cb_status s = CB_OK;
+    const CrossField* f = field_of(r, "cb_result_field_corner", &s);
+    if (!f) return s;
+    if (i < 0 || std::size_t(i) >= f->corners.size())
+        return index_error(r, "cb_result_field_corner", i, f->corners.size(), "corners");
+    clear_error(r->ctx);
+    const FieldCorner& c = f->corners[std::size_t(i)];
+    if (vertex) *vertex = c.vertex;
+    if (angle_deg) *angle_deg = c.angle * 180 / 3.14159265358979323846;
+    if (n_c) *n_c = c.n;
+    return CB_OK;
+}
+
+cb_status cb_result_crosses(const cb_result* r, const double** theta, const double** frames,
+                            int32_t* n_vertices) {
+    cb_status s = CB_OK;
+    const CrossField* f = field_of(r, "cb_result_crosses", &s);
+    if (!f) return s;
+    clear_error(r->ctx);
+    if (theta) *theta = f->theta.data();
+    if (frames) *frames = reinterpret_cast<const double*>(f->frames.data());
+    if (n_vertices) *n_vertices = int32_t(f->theta.size());
     return CB_OK;
 }

@@ -1027,11 +1027,11 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     CHECK(j.get("geometry.w2") == "50");
 }
 
-TEST_CASE("capi: stages after triangulate are CB_ERR_NOT_IMPLEMENTED, with no result") {
+TEST_CASE("capi: stages after field are CB_ERR_NOT_IMPLEMENTED, with no result") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
     const char* names[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
-    for (int32_t until = CB_STAGE_FIELD; until <= CB_STAGE_MESH; ++until) {
+    for (int32_t until = CB_STAGE_LAYOUT; until <= CB_STAGE_MESH; ++until) {
         CAPTURE(std::string(names[until]));
         cb_options o;
         REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
@@ -1042,7 +1042,7 @@ TEST_CASE("capi: stages after triangulate are CB_ERR_NOT_IMPLEMENTED, with no re
         std::string message = errmsg(ctx);
         CHECK(contains(message, "not implemented"));
         // It names the first stage that does not exist, the one the run stopped at.
-        CHECK(contains(message, "field"));
+        CHECK(contains(message, "the layout stage is not implemented"));
     }
 }
 
@@ -1575,4 +1575,487 @@ TEST_CASE("capi: the same input twice gives identical geometry, in one context o
             CHECK_FALSE(view_of(square) == va);
         }
     }
+}
+
+// ==========================================================================================
+// The field stage through the API (crossblock.h: cb_result_field_counts, cb_result_singularity,
+// cb_result_field_corner, cb_result_crosses; the report's "field"; SVG and VTK).
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+// A result until the given stage from an example file.
+cb_result* decompose_example(cb_context* ctx, const char* name, int32_t until, int32_t smooth = -1) {
+    std::string path = example_path(name);
+    cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = until;
+    if (smooth >= 0) o.smooth_iterations = smooth;
+    cb_result* r = nullptr;
+    cb_status s = cb_decompose(ctx, g, &o, &r);
+    INFO(name << ": " << errmsg(ctx));
+    REQUIRE(s == CB_OK);
+    REQUIRE(r != nullptr);
+    return r;
+}
+
+// What the field accessors show, to compare with the report and between runs.
+struct FieldView {
+    int32_t singularities = 0, corners = 0, chi = 0;
+    std::vector<int32_t> k, triangle, vertex, n_c;
+    std::vector<double> at, angle;  // at: x, y, z per singularity
+    std::vector<double> theta, frames;
+
+    int32_t count_k(int32_t value) const { return int32_t(std::count(k.begin(), k.end(), value)); }
+    // -sum k + sum (2 - n_c) - 4 chi: zero when Poincare-Hopf holds (design §5).
+    int32_t poincare_hopf_defect() const {
+        int32_t sum = 0;
+        for (int32_t one : k) sum -= one;
+        for (int32_t n : n_c) sum += 2 - n;
+        return sum - 4 * chi;
+    }
+};
+
+FieldView field_view(const cb_result* r) {
+    FieldView v;
+    REQUIRE(cb_result_field_counts(r, &v.singularities, &v.corners, &v.chi) == CB_OK);
+    for (int32_t i = 0; i < v.singularities; ++i) {
+        int32_t k = 0, t = -1;
+        double x = 0, y = 0, z = 0;
+        REQUIRE(cb_result_singularity(r, i, &k, &x, &y, &z, &t) == CB_OK);
+        v.k.push_back(k);
+        v.triangle.push_back(t);
+        v.at.insert(v.at.end(), {x, y, z});
+    }
+    for (int32_t i = 0; i < v.corners; ++i) {
+        int32_t vertex = -1, n = 0;
+        double angle = 0;
+        REQUIRE(cb_result_field_corner(r, i, &vertex, &angle, &n) == CB_OK);
+        v.vertex.push_back(vertex);
+        v.angle.push_back(angle);
+        v.n_c.push_back(n);
+    }
+    const double* theta = nullptr;
+    const double* frames = nullptr;
+    int32_t nv = 0;
+    REQUIRE(cb_result_crosses(r, &theta, &frames, &nv) == CB_OK);
+    REQUIRE(nv > 0);
+    v.theta.assign(theta, theta + nv);
+    v.frames.assign(frames, frames + 9 * std::size_t(nv));
+    return v;
+}
+
+std::size_t count_of(const std::string& s, const std::string& part) {
+    std::size_t n = 0;
+    for (std::size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + part.size())) ++n;
+    return n;
+}
+
+// The d attribute of the first <path> with this stroke colour, "" if none.
+std::string path_with_stroke(const std::string& svg, const std::string& colour) {
+    std::size_t at = svg.find("stroke=\"" + colour + "\"");
+    if (at == std::string::npos) return "";
+    std::size_t d = svg.find(" d=\"", at);
+    std::size_t end = d == std::string::npos ? d : svg.find('"', d + 4);
+    return end == std::string::npos ? "" : svg.substr(d + 4, end - d - 4);
+}
+
+}  // namespace
+
+TEST_CASE("capi: field accessors before the field stage are CB_ERR_USAGE and leave the outs alone") {
+    Context ctx;
+    for (int32_t until : {CB_STAGE_GEOMETRY, CB_STAGE_TRIANGULATE}) {
+        CAPTURE(until);
+        cb_result* r = decompose_example(ctx, "square.cbg", until);
+        int32_t ns = -5, nc = -5, chi = -5, k = -5, t = -5, v = -5, n = -5, nv = -5;
+        double x = -5, y = -5, z = -5, angle = -5;
+        const double* theta = &x;
+        const double* frames = &x;
+        CHECK(cb_result_field_counts(r, &ns, &nc, &chi) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_field_counts: the result has no cross-field before the field stage"));
+        CHECK(cb_result_singularity(r, 0, &k, &x, &y, &z, &t) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_singularity"));
+        CHECK(cb_result_field_corner(r, 0, &v, &angle, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_field_corner"));
+        CHECK(cb_result_crosses(r, &theta, &frames, &nv) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_crosses"));
+        CHECK((ns == -5 && nc == -5 && chi == -5 && k == -5 && t == -5 && v == -5 && n == -5 && nv == -5));
+        CHECK((x == -5 && y == -5 && z == -5 && angle == -5 && theta == &x && frames == &x));
+        // And the report has no field key, the timings no field.
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE(j.parse());
+        CHECK_FALSE(j.has("field{}"));
+        CHECK_FALSE(j.has("timings_ms.field"));
+    }
+    int32_t i32 = 0;
+    double d = 0;
+    const double* p = nullptr;
+    CHECK(cb_result_field_counts(nullptr, &i32, &i32, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_singularity(nullptr, 0, &i32, &d, &d, &d, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_field_corner(nullptr, 0, &i32, &d, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_crosses(nullptr, &p, &p, &i32) == CB_ERR_USAGE);
+}
+
+TEST_CASE("capi: field accessors: indices out of range, NULL outs, the message cleared") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD);
+    int32_t ns = 0, nc = 0;
+    REQUIRE(cb_result_field_counts(r, &ns, &nc, nullptr) == CB_OK);
+    REQUIRE(ns > 0);
+    for (int32_t bad : {-1, ns, ns + 1, std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()}) {
+        CAPTURE(bad);
+        int32_t k = 77, t = 77;
+        double x = 77;
+        CHECK(cb_result_singularity(r, bad, &k, &x, nullptr, nullptr, &t) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_singularity: index " + std::to_string(bad) + " out of range"));
+        CHECK((k == 77 && t == 77 && x == 77));
+    }
+    for (int32_t bad : {-1, nc, nc + 1}) {
+        CAPTURE(bad);
+        int32_t v = 77, n = 77;
+        double angle = 77;
+        CHECK(cb_result_field_corner(r, bad, &v, &angle, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "out of range"));
+        CHECK((v == 77 && n == 77 && angle == 77));
+    }
+    // Every out may be NULL; a success clears the last message.
+    CHECK(cb_result_field_counts(r, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    CHECK(cb_result_singularity(r, 0, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_singularity(r, ns - 1, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    if (nc > 0) CHECK(cb_result_field_corner(r, 0, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_crosses(r, nullptr, nullptr, nullptr) == CB_OK);
+    const double* theta = nullptr;
+    int32_t nv = 0;
+    CHECK(cb_result_crosses(r, &theta, nullptr, &nv) == CB_OK);
+    int32_t vertices = 0;
+    REQUIRE(cb_result_triangles(r, nullptr, &vertices, nullptr, nullptr) == CB_OK);
+    CHECK(nv == vertices);
+    CHECK(theta != nullptr);
+}
+
+TEST_CASE("capi: the examples' fields: singularities, corners, Euler characteristic, Poincare-Hopf") {
+    struct Expected {
+        const char* name;
+        int32_t chi, negative, positive, corners_n1;  // -1: not asserted
+    };
+    const Expected cases[] = {
+        {"square.cbg", 1, 0, 0, 4},       // one block: no singularity
+        {"disk.cbg", 1, 4, 0, 0},         // four 3-valent nodes, five blocks
+        {"square_hole.cbg", 0, 0, 4, 4},  // an annulus: four 5-valent nodes round the hole
+        {"lshape.cbg", 1, -1, -1, 5},
+        {"naca0012.cbg", 0, -1, -1, -1},
+        {"feature.cbg", 0, -1, -1, -1},   // cut open along its feature: an annulus
+    };
+    Context ctx;
+    for (const Expected& e : cases) {
+        CAPTURE(std::string(e.name));
+        cb_result* r = decompose_example(ctx, e.name, CB_STAGE_FIELD);
+        int32_t stage = -1;
+        CHECK(cb_result_stage(r, &stage) == CB_OK);
+        CHECK(stage == CB_STAGE_FIELD);
+        FieldView f = field_view(r);
+        CHECK(f.chi == e.chi);
+        CHECK(f.poincare_hopf_defect() == 0);
+        if (e.negative >= 0) CHECK(f.count_k(-1) == e.negative);
+        if (e.positive >= 0) CHECK(f.count_k(1) == e.positive);
+        if (e.negative >= 0 && e.positive >= 0) CHECK(f.singularities == e.negative + e.positive);
+        if (e.corners_n1 >= 0) CHECK(std::count(f.n_c.begin(), f.n_c.end(), 1) == e.corners_n1);
+
+        const double* xy = nullptr;
+        const int32_t* tri = nullptr;
+        int32_t nv = 0, nt = 0;
+        REQUIRE(cb_result_triangles(r, &xy, &nv, &tri, &nt) == CB_OK);
+        // Singularities in triangle order, each at its triangle's centroid, z = 0.
+        for (int32_t i = 0; i < f.singularities; ++i) {
+            CAPTURE(i);
+            int32_t t = f.triangle[std::size_t(i)];
+            REQUIRE((t >= 0 && t < nt));
+            if (i > 0) CHECK(f.triangle[std::size_t(i - 1)] < t);
+            CHECK(f.k[std::size_t(i)] != 0);
+            double cx = 0, cy = 0;
+            for (int j = 0; j < 3; ++j) {
+                cx += xy[2 * tri[3 * t + j]] / 3;
+                cy += xy[2 * tri[3 * t + j] + 1] / 3;
+            }
+            CHECK(f.at[3 * std::size_t(i)] == doctest::Approx(cx).epsilon(1e-12));
+            CHECK(f.at[3 * std::size_t(i) + 1] == doctest::Approx(cy).epsilon(1e-12));
+            CHECK(f.at[3 * std::size_t(i) + 2] == 0);
+        }
+        // Corners at triangulation vertices, their angles in (0, 360], n_c at most 4.
+        for (int32_t i = 0; i < f.corners; ++i) {
+            CAPTURE(i);
+            CHECK((f.vertex[std::size_t(i)] >= 0 && f.vertex[std::size_t(i)] < nv));
+            CHECK((f.angle[std::size_t(i)] > 0 && f.angle[std::size_t(i)] <= 360 + 1e-9));
+            CHECK((f.n_c[std::size_t(i)] >= 0 && f.n_c[std::size_t(i)] <= 4));
+            if (f.n_c[std::size_t(i)] == 1) CHECK(f.angle[std::size_t(i)] == doctest::Approx(90).epsilon(1e-6));
+        }
+        // Every corner of the geometry is a field corner, at its vertex.
+        const cb_geometry* g = nullptr;
+        REQUIRE(cb_result_geometry(r, &g) == CB_OK);
+        View gv = view_of(g);
+        for (const auto& c : gv.corner_data) {
+            const double* loop = gv.loop_xy[std::size_t(c[0])].data();
+            double x = loop[2 * std::size_t(c[1])], y = loop[2 * std::size_t(c[1]) + 1];
+            bool found = false;
+            for (int32_t v : f.vertex) found = found || (xy[2 * v] == x && xy[2 * v + 1] == y);
+            CHECK_MESSAGE(found, "geometry corner at " << x << ", " << y << " is not a field corner");
+        }
+        // One cross per vertex, theta in [0, pi/2), planar frames.
+        REQUIRE(f.theta.size() == std::size_t(nv));
+        bool theta_ok = true, frames_ok = true;
+        const double planar[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        for (int32_t v = 0; v < nv; ++v) {
+            theta_ok = theta_ok && f.theta[std::size_t(v)] >= 0 && f.theta[std::size_t(v)] < kPi / 2;
+            frames_ok = frames_ok && std::memcmp(&f.frames[9 * std::size_t(v)], planar, sizeof planar) == 0;
+        }
+        CHECK(theta_ok);
+        CHECK(frames_ok);
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: the square's crosses follow its sides") {
+    // Every boundary vertex of the unit square is fixed to the sides' directions, and with
+    // no singularity the whole field is axis-aligned: theta = 0 (mod pi/2) everywhere.
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "square.cbg", CB_STAGE_FIELD);
+    FieldView f = field_view(r);
+    double worst = 0;
+    for (double t : f.theta) worst = std::max(worst, std::min(t, kPi / 2 - t));
+    CHECK(worst < 1e-6);
+}
+
+TEST_CASE("capi: the report's field agrees with the accessors") {
+    Context ctx;
+    for (const char* name : {"disk.cbg", "lshape.cbg", "square_hole.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_FIELD);
+        FieldView f = field_view(r);
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE_MESSAGE(j.parse(), json);
+        for (const char* key : {"field{}", "field.singularities[]", "field.euler_characteristic",
+                                "field.corners[]", "field.poincare_hopf_ok", "field.negative",
+                                "field.positive", "field.cancelled_pairs", "field.smooth_iterations",
+                                "field.smooth_updates", "timings_ms.field", "timings_ms.triangulate",
+                                "triangulation{}"})
+            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+        for (const char* key : {"layout{}", "divisions{}", "mesh{}", "timings_ms.layout"})
+            CHECK_MESSAGE(!j.has(key), key << " present in " << json);
+        CHECK(j.get("status") == "ok");
+        CHECK(j.get("field.poincare_hopf_ok") == "true");
+        CHECK(j.get("field.euler_characteristic") == std::to_string(f.chi));
+        CHECK(j.get("field.negative") == std::to_string(f.count_k(-1)));
+        CHECK(j.get("field.positive") == std::to_string(f.count_k(1)));
+        // At most the default 3 sweeps (fewer once nothing moves), and they did some work.
+        int smooth = std::atoi(j.get("field.smooth_iterations").c_str());
+        CHECK((smooth >= 1 && smooth <= 3));
+        CHECK(std::atoll(j.get("field.smooth_updates").c_str()) > 0);
+        CHECK(std::strtod(j.get("timings_ms.field").c_str(), nullptr) >= 0);
+        for (int32_t i = 0; i < f.singularities; ++i) {
+            std::string at = "field.singularities[" + std::to_string(i) + "].";
+            CHECK(j.get(at + "k") == std::to_string(f.k[std::size_t(i)]));
+            CHECK(std::strtod(j.get(at + "x").c_str(), nullptr) == f.at[3 * std::size_t(i)]);
+            CHECK(std::strtod(j.get(at + "y").c_str(), nullptr) == f.at[3 * std::size_t(i) + 1]);
+            CHECK(j.get(at + "z") == "0");
+        }
+        CHECK_FALSE(j.has("field.singularities[" + std::to_string(f.singularities) + "].k"));
+        const double* xy = nullptr;
+        REQUIRE(cb_result_triangles(r, &xy, nullptr, nullptr, nullptr) == CB_OK);
+        for (int32_t i = 0; i < f.corners; ++i) {
+            std::string at = "field.corners[" + std::to_string(i) + "].";
+            int32_t v = f.vertex[std::size_t(i)];
+            CHECK(std::strtod(j.get(at + "x").c_str(), nullptr) == xy[2 * v]);
+            CHECK(std::strtod(j.get(at + "y").c_str(), nullptr) == xy[2 * v + 1]);
+            CHECK(j.get(at + "z") == "0");
+            CHECK(j.get(at + "n") == std::to_string(f.n_c[std::size_t(i)]));
+        }
+        CHECK_FALSE(j.has("field.corners[" + std::to_string(f.corners) + "].n"));
+    }
+}
+
+TEST_CASE("capi: smooth_iterations reaches the field stage") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD, 0);
+    const char* json = nullptr;
+    REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+    Json j(json);
+    REQUIRE(j.parse());
+    CHECK(j.get("field.smooth_iterations") == "0");
+    CHECK(j.get("field.smooth_updates") == "0");
+    CHECK(j.get("field.poincare_hopf_ok") == "true");
+    FieldView unsmoothed = field_view(r);
+    FieldView smoothed = field_view(decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD, 3));
+    CHECK(unsmoothed.theta != smoothed.theta);  // smoothing changed something
+}
+
+TEST_CASE("capi: the field is deterministic, in one context or two") {
+    Context one, two;
+    FieldView a = field_view(decompose_example(one, "naca0012.cbg", CB_STAGE_FIELD));
+    FieldView b = field_view(decompose_example(one, "naca0012.cbg", CB_STAGE_FIELD));
+    FieldView c = field_view(decompose_example(two, "naca0012.cbg", CB_STAGE_FIELD));
+    for (const FieldView* other : {&b, &c}) {
+        CHECK(a.k == other->k);
+        CHECK(a.triangle == other->triangle);
+        CHECK(a.vertex == other->vertex);
+        CHECK(a.n_c == other->n_c);
+        REQUIRE(a.theta.size() == other->theta.size());
+        CHECK(std::memcmp(a.theta.data(), other->theta.data(), a.theta.size() * sizeof(double)) == 0);
+    }
+}
+
+TEST_CASE("capi: VTK at the field stage carries the crosses, distance and singularity index; MSH the triangles") {
+    Context ctx;
+    cb_result* tri_only = decompose_example(ctx, "disk.cbg", CB_STAGE_TRIANGULATE);
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_msh(tri_only, &text, &length) == CB_OK);
+    std::string msh_triangulate(text, length);
+    REQUIRE(cb_result_vtk(tri_only, &text, &length) == CB_OK);
+    std::string vtk_triangulate(text, length);
+    CHECK_FALSE(contains(vtk_triangulate, "POINT_DATA"));
+    CHECK_FALSE(contains(vtk_triangulate, "singularity_index"));
+
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD);
+    FieldView f = field_view(r);
+    int32_t nv = 0, nt = 0;
+    REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, &nt) == CB_OK);
+    REQUIRE(cb_result_msh(r, &text, &length) == CB_OK);
+    CHECK(std::string(text, length) == msh_triangulate);
+    REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
+    std::string vtk(text, length);
+    CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\n"));
+    CHECK(contains(vtk, "CELL_DATA " + std::to_string(nt) + "\nSCALARS min_angle_deg double 1\n"));
+    CHECK(contains(vtk, "SCALARS singularity_index int 1\nLOOKUP_TABLE default\n"));
+    CHECK(contains(vtk, "POINT_DATA " + std::to_string(nv) + "\nVECTORS cross double\n"));
+    CHECK(contains(vtk, "SCALARS distance double 1\nLOOKUP_TABLE default\n"));
+
+    // Read the sections back: one value (or vector) per cell and per point.
+    std::istringstream in(vtk.substr(vtk.find("SCALARS singularity_index")));
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);  // LOOKUP_TABLE
+    std::vector<int> k(std::size_t(nt), 0);
+    for (int& one : k) in >> one;
+    REQUIRE(in.good());
+    int nonzero = 0;
+    for (int one : k) nonzero += one != 0;
+    CHECK(nonzero == f.singularities);
+    for (int32_t i = 0; i < f.singularities; ++i) CHECK(k[std::size_t(f.triangle[std::size_t(i)])] == f.k[std::size_t(i)]);
+    std::string word;
+    in >> word;
+    CHECK(word == "POINT_DATA");
+    std::getline(in, line);
+    std::getline(in, line);  // VECTORS cross double
+    bool unit = true, along_theta = true;
+    for (int32_t v = 0; v < nv; ++v) {
+        double x = 0, y = 0, z = 1;
+        in >> x >> y >> z;
+        unit = unit && std::fabs(x * x + y * y - 1) < 1e-12 && z == 0;
+        along_theta = along_theta && std::fabs(x - std::cos(f.theta[std::size_t(v)])) < 1e-12 &&
+                      std::fabs(y - std::sin(f.theta[std::size_t(v)])) < 1e-12;
+    }
+    REQUIRE(in.good());
+    CHECK(unit);
+    CHECK(along_theta);
+    std::getline(in, line);
+    std::getline(in, line);
+    CHECK(line == "SCALARS distance double 1");
+    std::getline(in, line);
+    bool distances_ok = true;
+    int zeros = 0;
+    for (int32_t v = 0; v < nv; ++v) {
+        double d = -1;
+        in >> d;
+        distances_ok = distances_ok && d >= 0 && d <= 1.1;  // the unit disk: about its radius at most
+        zeros += d == 0;
+    }
+    CHECK_FALSE(in.fail());
+    CHECK(distances_ok);
+    CHECK(zeros > 0);  // the boundary
+    in >> word;
+    CHECK(in.eof());  // nothing after the distances
+}
+
+TEST_CASE("capi: the SVG of the field: crosses, singularities by colour, corners") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD);
+    int32_t nv = 0;
+    REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, nullptr) == CB_OK);
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+    std::string svg(text, length);
+    CHECK(starts_with(svg, "<svg"));
+    CHECK(contains(svg, "crossblock cross-field"));
+    CHECK(contains(svg, "</svg>\n"));
+    // Two strokes a vertex, and four blue (k = -1) dots.
+    CHECK(count_of(path_with_stroke(svg, "#3a3a3a"), "M") == 2 * std::size_t(nv));
+    CHECK(count_of(svg, "fill=\"#1f77b4\" stroke=\"white\"") == 4);
+    CHECK(count_of(svg, "fill=\"#d62728\" stroke=\"white\"") == 0);
+
+    r = decompose_example(ctx, "square_hole.cbg", CB_STAGE_FIELD);
+    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+    svg.assign(text, length);
+    CHECK(count_of(svg, "fill=\"#d62728\" stroke=\"white\"") == 4);  // k = +1 red
+    int32_t nc = 0;
+    REQUIRE(cb_result_field_counts(r, nullptr, &nc, nullptr) == CB_OK);
+    CHECK(count_of(svg, "<rect x=") == std::size_t(nc));  // a square per field corner
+}
+
+TEST_CASE("capi: the SVG of a large field draws a subset of the crosses and no triangles") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, "crossblock 1\nsize 0.008\nrect 0 0 1 1\n", "fine.cbg");
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_FIELD;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    int32_t nv = 0;
+    REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, nullptr) == CB_OK);
+    REQUIRE(nv > 6000);
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+    std::string svg(text, length);
+    std::size_t crosses = count_of(path_with_stroke(svg, "#3a3a3a"), "M") / 2;
+    CHECK(crosses <= 6000);
+    CHECK(crosses >= 3000);  // every k-th vertex: about half the budget at least
+    CHECK(path_with_stroke(svg, "#d5dde6").empty());  // the faint triangles are left out
+}
+
+TEST_CASE("capi: the progress callback sees the field stage, and can cancel after it") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, read_text(example_path("disk.cbg")));
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_FIELD;
+    struct Log {
+        int calls = 0, field_done = 0, cancel_at = -1;
+        static int32_t report(void* user, int32_t stage, double fraction) {
+            auto* l = static_cast<Log*>(user);
+            ++l->calls;
+            if (stage == CB_STAGE_FIELD && fraction == 1.0) ++l->field_done;
+            return l->calls == l->cancel_at ? 1 : 0;
+        }
+    } log;
+    o.progress = &Log::report;
+    o.progress_user = &log;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    CHECK(log.field_done == 1);
+    // Cancelling at the last call, the field's, gives no result.
+    Log last;
+    last.cancel_at = log.calls;
+    o.progress_user = &last;
+    r = reinterpret_cast<cb_result*>(&last);
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
+    CHECK(r == nullptr);
+    CHECK(contains(errmsg(ctx), "after field"));
 }

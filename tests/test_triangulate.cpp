@@ -11,6 +11,7 @@
 
 #include "core/failure.hpp"
 #include "core/predicates.hpp"
+#include "counting_resource.hpp"
 #include "domains.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
@@ -832,35 +833,8 @@ TEST_CASE("triangulate: the same input gives a bit-identical mesh, on any memory
     }
 }
 
-namespace {
-
-// Counts what a run takes from it; the default resource is made to refuse everything meanwhile,
-// so a container that forgot its allocator would throw.
-class CountingResource final : public std::pmr::memory_resource {
-public:
-    std::size_t calls = 0, live = 0, peak = 0;
-
-private:
-    void* do_allocate(std::size_t bytes, std::size_t align) override {
-        ++calls;
-        live += bytes;
-        peak = std::max(peak, live);
-        return std::pmr::new_delete_resource()->allocate(bytes, align);
-    }
-    void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
-        live -= bytes;
-        std::pmr::new_delete_resource()->deallocate(p, bytes, align);
-    }
-    bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
-};
-
-struct DefaultResourceGuard {
-    std::pmr::memory_resource* previous;
-    DefaultResourceGuard() : previous(std::pmr::set_default_resource(std::pmr::null_memory_resource())) {}
-    ~DefaultResourceGuard() { std::pmr::set_default_resource(previous); }
-};
-
-}  // namespace
+using cbtest::CountingResource;
+using cbtest::DefaultResourceGuard;
 
 TEST_CASE("triangulate: all memory comes from the resource given, and the mesh lives there") {
     Domain d(std::pmr::new_delete_resource());

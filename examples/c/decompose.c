@@ -1,6 +1,6 @@
 /*
  * decompose.c - crossblock from C, start to finish: load a geometry file, decompose it,
- * print what was found and the JSON report. Read this first; the header crossblock.h is
+ * print what was found (corners, the cross-field's singularities) and the JSON report. Read this first; the header crossblock.h is
  * the manual for each call.
  *
  *   cc -std=c99 decompose.c $(pkg-config --cflags --libs crossblock) -o decompose
@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     cb_result* r = NULL;
     cb_options options;
     int32_t loops = 0, features = 0, corners = 0, samples = 0, i;
+    int32_t singularities = 0, field_corners = 0, chi = 0, n_vertices = 0, n_triangles = 0;
     double area = 0, size = 0;
     const char* json = NULL;
     cb_status status;
@@ -61,17 +62,32 @@ int main(int argc, char** argv) {
                (int)vertex, angle, (int)n_c);
     }
 
-    /* The pipeline, up to options.until. This example stops after the geometry stage: the
-       later stages (triangulation, cross-field, layout, divisions, quad mesh) come in later
-       versions, and asking for one a version does not have yet returns
-       CB_ERR_NOT_IMPLEMENTED. */
+    /* The pipeline, up to options.until. This example stops after the cross-field: the
+       later stages (layout, divisions, quad mesh) come in later versions, and asking for
+       one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED. */
     cb_options_init(&options, sizeof options);
-    options.until = CB_STAGE_GEOMETRY;
+    options.until = CB_STAGE_FIELD;
     status = cb_decompose(ctx, g, &options, &r);
     if (status != CB_OK) {
         fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
         cb_context_destroy(ctx);
         return status == CB_ERR_NOMEM ? 4 : 3;
+    }
+
+    /* The triangulation, and the cross-field on it: a cross per vertex, singular triangles
+       (k = valence - 4: -1 is a 3-valent node of the future block layout, +1 a 5-valent
+       one) and the boundary fans where separatrices will start. */
+    cb_result_triangles(r, NULL, &n_vertices, NULL, &n_triangles);
+    cb_result_field_counts(r, &singularities, &field_corners, &chi);
+    printf("  triangulation: %d vertices, %d triangles\n", (int)n_vertices, (int)n_triangles);
+    printf("  cross-field: %d singularities, %d corners, Euler characteristic %d\n",
+           (int)singularities, (int)field_corners, (int)chi);
+    for (i = 0; i < singularities; ++i) {
+        int32_t k, triangle;
+        double x, y;
+        cb_result_singularity(r, i, &k, &x, &y, NULL, &triangle);
+        printf("  singularity %d: k = %+d (%d-valent) at (%.4f, %.4f), triangle %d\n", (int)i,
+               (int)k, (int)(k + 4), x, y, (int)triangle);
     }
 
     /* The JSON report (keys are added, never renamed), NUL-terminated, in the arena. */

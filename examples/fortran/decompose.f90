@@ -1,5 +1,5 @@
 ! decompose.f90 - crossblock from Fortran, start to finish: load a geometry file, decompose
-! it, print what was found and the JSON report. Read this first; include/crossblock.f90
+! it, print what was found (corners, the cross-field's singularities) and the JSON report. Read this first; include/crossblock.f90
 ! explains the module, include/crossblock.h each call.
 !
 !   gfortran -c crossblock.f90                       ! the module, once, with your compiler
@@ -24,7 +24,9 @@ program decompose
   character(len=1024) :: path
   real(c_double), allocatable :: xy(:, :)
   real(c_double) :: area, target_size, angle
+  real(c_double) :: x, y
   integer :: ierr, loops, features, corners, samples, i, loop, vertex, n_c
+  integer :: singularities, field_corners, chi, k, triangle
 
   path = "examples/geometries/naca0012.cbg"
   if (command_argument_count() >= 1) call get_command_argument(1, path)
@@ -66,16 +68,28 @@ program decompose
         ", ", angle, " degrees, n_c = ", n_c
   end do
 
-  ! The pipeline, up to until= (default: every stage). This example stops after the geometry
-  ! stage: the later stages (triangulation, cross-field, layout, divisions, quad mesh) come
-  ! in later versions, and asking for one a version does not have yet returns
-  ! CB_ERR_NOT_IMPLEMENTED.
-  call cbf_decompose(ctx, g, r, until=CB_STAGE_GEOMETRY, ierr=ierr)
+  ! The pipeline, up to until= (default: every stage). This example stops after the
+  ! cross-field: the later stages (layout, divisions, quad mesh) come in later versions, and
+  ! asking for one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED.
+  call cbf_decompose(ctx, g, r, until=CB_STAGE_FIELD, ierr=ierr)
   if (ierr /= CB_OK) then
     write (error_unit, '(a)') cbf_context_errmsg(ctx)
     if (ierr == CB_ERR_NOMEM) stop 4
     stop 3
   end if
+
+  ! The cross-field: singular triangles (k = valence - 4: -1 is a 3-valent node of the future
+  ! block layout, +1 a 5-valent one) and the boundary fans where separatrices will start.
+  ! Numbers are 1-based here too: singularity 1 is the first, and its triangle is a column
+  ! of the triangles array of cbf_result_triangles (C's 0-based index + 1).
+  call cbf_result_field_counts(r, singularities, field_corners, chi)
+  write (*, '(a,i0,a,i0,a,i0)') "  cross-field: ", singularities, " singularities, ", field_corners, &
+      " corners, Euler characteristic ", chi
+  do i = 1, singularities
+    call cbf_result_singularity(r, i, k, x, y, triangle=triangle)
+    write (*, '(a,i0,a,sp,i0,ss,a,i0,a,g0.4,a,g0.4,a,i0)') "  singularity ", i, ": k = ", k, " (", k + 4, &
+        "-valent) at (", x, ", ", y, "), triangle ", triangle
+  end do
 
   ! The JSON report (keys are added, never renamed), as a string of its own length.
   write (*, '(a)', advance="no") cbf_result_report(r)

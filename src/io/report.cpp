@@ -7,6 +7,44 @@
 
 namespace crossblock {
 
+namespace {
+
+// Design §7's "field" object, and counts a reader would otherwise have to derive.
+void write_field(const TriMesh& m, const CrossField& f, JsonWriter& json) {
+    json.begin_object("field");
+    json.begin_array("singularities");
+    for (const Singularity& s : f.singularities) {
+        json.begin_object();
+        json.integer("k", s.k);
+        json.number("x", s.at.x);
+        json.number("y", s.at.y);
+        json.number("z", s.at.z);
+        json.end_object();
+    }
+    json.end_array();
+    json.integer("euler_characteristic", f.euler_characteristic);
+    json.begin_array("corners");
+    for (const FieldCorner& c : f.corners) {
+        Vec2 p = m.vertices[std::size_t(c.vertex)];
+        json.begin_object();
+        json.number("x", p.x);
+        json.number("y", p.y);
+        json.number("z", 0);  // a planar domain
+        json.integer("n", c.n);
+        json.end_object();
+    }
+    json.end_array();
+    json.boolean("poincare_hopf_ok", f.poincare_hopf_ok);
+    json.integer("negative", f.singularity_count(-1));
+    json.integer("positive", f.singularity_count(1));
+    json.integer("cancelled_pairs", f.cancelled_pairs);
+    json.integer("smooth_iterations", f.smooth_iterations_run);
+    json.integer("smooth_updates", f.smooth_updates);
+    json.end_object();
+}
+
+}  // namespace
+
 void write_report(const RunSummary& run, std::pmr::string& out) {
     const Domain& d = *run.domain;
     JsonWriter json(out);
@@ -39,9 +77,12 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
         json.end_object();
     }
 
+    if (run.field) write_field(*run.trimesh, *run.field, json);
+
     json.begin_object("timings_ms");
     json.number("parse", d.parse_ms);
     if (run.trimesh) json.number("triangulate", run.triangulate_ms);
+    if (run.field) json.number("field", run.field_ms);
     json.number("total", run.total_ms);
     json.end_object();
 

@@ -5,6 +5,7 @@
 #include <memory_resource>
 #include <string>
 
+#include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "mesh/trimesh.hpp"
 
@@ -19,6 +20,8 @@ struct RunSummary {
     double target_size = 0, w1 = 0, w2 = 0;  // in effect: the domain's or the options'
     const TriMesh* trimesh = nullptr;          // from the triangulate stage on
     double triangulate_ms = 0;
+    const CrossField* field = nullptr;         // from the field stage on
+    double field_ms = 0;
 };
 
 void write_report(const RunSummary& run, std::pmr::string& out);

@@ -3,6 +3,7 @@
 #include <memory_resource>
 #include <string>
 
+#include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "mesh/trimesh.hpp"
 
@@ -13,5 +14,12 @@ void write_geometry_svg(const Domain& domain, std::pmr::string& out);
 
 // The triangulation: its edges under the loops, features and corners.
 void write_trimesh_svg(const Domain& domain, const TriMesh& mesh, std::pmr::string& out);
+
+// The cross-field: a cross at the vertices (a regular subset of at most about
+// kFieldSvgMaxCrosses), singularities as dots (k = -1 blue, +1 red), the field's corners as
+// squares coloured by n_c; the triangles faintly underneath while they are few enough.
+constexpr int32_t kFieldSvgMaxCrosses = 6000;
+void write_field_svg(const Domain& domain, const TriMesh& mesh, const CrossField& field,
+                     std::pmr::string& out);
 
 }  // namespace crossblock

@@ -1,13 +1,49 @@
-// Legacy VTK writer ("VTK File Formats", simple legacy format): an unstructured grid with cell data.
+// Legacy VTK writer ("VTK File Formats", simple legacy format): an unstructured grid with cell and point data.
+#include <cmath>
+
 #include "io/mesh_files.hpp"
 #include "io/text.hpp"
 #include "mesh/quality.hpp"
 
 namespace crossblock {
 
-void write_trimesh_vtk(const Domain& d, const TriMesh& m, std::pmr::string& out) {
+namespace {
+
+// The cross as one of its four directions, u cos theta + v sin theta: a viewer's glyphs of a
+// vector show the field well enough, and the other three are quarter turns of it.
+void write_field_data(const TriMesh& m, const CrossField& f, std::pmr::string& out) {
+    int32_t t = m.triangle_count();
+    out += "SCALARS singularity_index int 1\nLOOKUP_TABLE default\n";
+    for (int32_t i = 0; i < t; ++i) {
+        append_integer(out, f.triangle_k[std::size_t(i)]);
+        out += '\n';
+    }
+    out += "POINT_DATA ";
+    append_integer(out, m.vertex_count());
+    out += "\nVECTORS cross double\n";
+    for (int32_t v = 0; v < m.vertex_count(); ++v) {
+        const TangentFrame& frame = f.frames[std::size_t(v)];
+        double c = std::cos(f.theta[std::size_t(v)]), s = std::sin(f.theta[std::size_t(v)]);
+        append_number(out, c * frame.u.x + s * frame.v.x);
+        out += ' ';
+        append_number(out, c * frame.u.y + s * frame.v.y);
+        out += ' ';
+        append_number(out, c * frame.u.z + s * frame.v.z);
+        out += '\n';
+    }
+    out += "SCALARS distance double 1\nLOOKUP_TABLE default\n";
+    for (int32_t v = 0; v < m.vertex_count(); ++v) {
+        append_number(out, f.distance[std::size_t(v)]);
+        out += '\n';
+    }
+}
+
+}  // namespace
+
+void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* field, std::pmr::string& out) {
     int64_t n = m.vertex_count(), t = m.triangle_count();
-    out += "# vtk DataFile Version 3.0\ncrossblock triangulation of ";
+    out += field ? "# vtk DataFile Version 3.0\ncrossblock cross-field of "
+                 : "# vtk DataFile Version 3.0\ncrossblock triangulation of ";
     // The title is one line of at most 256 characters.
     for (std::size_t i = 0; i < d.name.size() && i < 200; ++i)
         out += d.name[i] == '\n' || d.name[i] == '\r' ? ' ' : d.name[i];
@@ -39,6 +75,7 @@ void write_trimesh_vtk(const Domain& d, const TriMesh& m, std::pmr::string& out)
         append_number(out, triangle_min_angle_deg(m, i));
         out += '\n';
     }
+    if (field) write_field_data(m, *field, out);
 }
 
 }  // namespace crossblock

@@ -3,32 +3,13 @@
 #include <cmath>
 
 #include "core/failure.hpp"
+#include "mesh/hilbert.hpp"
 #include "mesh/work_mesh.hpp"
 
 namespace crossblock {
 namespace tri {
 
 namespace {
-
-// Index along a Hilbert curve over a 2^16 x 2^16 grid: points close on the curve are close in
-// the plane, so each walk starts next to its target.
-uint32_t hilbert_index(uint32_t x, uint32_t y) {
-    uint32_t d = 0;
-    for (uint32_t s = 1u << 15; s > 0; s >>= 1) {
-        uint32_t rx = (x & s) ? 1u : 0u;
-        uint32_t ry = (y & s) ? 1u : 0u;
-        d += s * s * ((3u * rx) ^ ry);
-        // Turn the sub-square so that the curve inside it runs the canonical way.
-        if (ry == 0) {
-            if (rx == 1) {
-                x = ~x;
-                y = ~y;
-            }
-            std::swap(x, y);
-        }
-    }
-    return d;
-}
 
 // A fixed scrambling of the index (splitmix64's finaliser): the "random" of BRIO, repeatable.
 uint64_t scramble(uint64_t z) {
@@ -80,12 +61,9 @@ void triangulate_points(WorkMesh& m) {
     // cavities small; the curve keeps the walks short.
     Vector<Keyed> order(m.memory);
     order.resize(std::size_t(n));
-    const double sx = x1 > x0 ? 65535.0 / (x1 - x0) : 0, sy = y1 > y0 ? 65535.0 / (y1 - y0) : 0;
+    const HilbertGrid grid(x0, y0, x1, y1);
     constexpr uint32_t kRounds = 24;
     for (int32_t v = 0; v < n; ++v) {
-        Vec2 p = m.at(v);
-        uint32_t hx = uint32_t(std::min(65535.0, std::max(0.0, (p.x - x0) * sx)));
-        uint32_t hy = uint32_t(std::min(65535.0, std::max(0.0, (p.y - y0) * sy)));
         uint64_t r = scramble(uint64_t(v)) | (1ull << (kRounds - 1));
         uint32_t zeros = 0;
         while (!(r & 1)) {
@@ -93,7 +71,7 @@ void triangulate_points(WorkMesh& m) {
             ++zeros;
         }
         uint64_t round = kRounds - 1 - zeros;  // zeros == 0 (half of them): the last round
-        order[std::size_t(v)] = {(round << 32) | hilbert_index(hx, hy), v};
+        order[std::size_t(v)] = {(round << 32) | grid.index(m.at(v)), v};
     }
     std::sort(order.begin(), order.end(), [](const Keyed& p, const Keyed& q) {
         return p.key != q.key ? p.key < q.key : p.vertex < q.vertex;

@@ -1,5 +1,6 @@
 // Delaunay refinement (Ruppert 1995, Shewchuk 1997) with Üngör's off-centres, concentric-shell segment splitting and Shewchuk's small-angle exemption, driven by the metric's size (paper §4.5).
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 
 #include "core/failure.hpp"
@@ -62,7 +63,8 @@ public:
         if (!size_.uniform()) {
             vh_.resize(m_.xy.size());
             for (std::size_t v = 0; v < m_.xy.size(); ++v)
-                vh_[v] = std::size_t(v) < std::size_t(m_.input_count) ? size_.at(m_.xy[v]) : 0;
+                vh_[v] = std::size_t(v) < std::size_t(m_.input_count)
+                             ? min2(size_.at(m_.xy[v]), size_.input_cap(int32_t(v))) : 0;
         }
         // Room for the whole mesh at once, so that nothing is copied as it grows (on the arena a
         // moved-from block is not given back).
@@ -216,7 +218,18 @@ private:
 
     // --- insertion ---
 
-    int32_t add_vertex(Vec2 p, uint8_t f, int32_t seg) {
+    // The size of a new vertex at p among `parents` (the vertices of what it splits).
+    double new_vertex_size(Vec2 p, std::initializer_list<int32_t> parents) const {
+        double h = size_.at(p);
+        if (size_.graded())
+            for (int32_t q : parents) {
+                const Vec2 d = p - m_.at(q);
+                h = min2(h, vertex_size(q) + kSizeGrading * std::sqrt(dot(d, d)));
+            }
+        return h;
+    }
+
+    int32_t add_vertex(Vec2 p, uint8_t f, int32_t seg, std::initializer_list<int32_t> parents) {
         if (int64_t(m_.xy.size()) - 4 >= budget_) {
             char message[200];
             std::snprintf(message, sizeof message,
@@ -226,7 +239,7 @@ private:
             throw Failure(Status::limit, {}, message);
         }
         int32_t v = m_.add_vertex(p, f, seg);
-        if (!size_.uniform()) vh_.push_back(size_.at(p));
+        if (!size_.uniform()) vh_.push_back(new_vertex_size(p, parents));
         if ((++inserted_ & 1023) == 0 && progress_.active())
             progress_.report(0.1 + 0.9 * min2(0.99, double(inserted_) / estimate_));
         return v;
@@ -290,7 +303,7 @@ private:
             return false;
         }
         const Segment& seg = m_.segments[std::size_t(s)];
-        int32_t w = add_vertex(p, tag_is_loop(seg.owner) ? kVertexLoop : kVertexFeature, s);
+        int32_t w = add_vertex(p, tag_is_loop(seg.owner) ? kVertexLoop : kVertexFeature, s, {u, v});
         m_.fill_cavity(w, u, v);
         ++stats_.segment_splits;
         after_fill(true);
@@ -357,7 +370,7 @@ private:
             }
             return;
         }
-        int32_t v = add_vertex(p, 0, -1);
+        int32_t v = add_vertex(p, 0, -1, {i0, i1, i2});
         m_.fill_cavity(v, -1, -1);
         ++stats_.triangle_splits;
         after_fill(false);

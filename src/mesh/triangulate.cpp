@@ -6,6 +6,8 @@
 #include <utility>
 
 #include "core/failure.hpp"
+#include "mesh/curvature_size.hpp"
+#include "mesh/locality.hpp"
 #include "mesh/work_mesh.hpp"
 
 namespace crossblock {
@@ -94,7 +96,8 @@ TriMesh triangulate(const Domain& domain, const Metric& metric, const Triangulat
     if (int64_t(m.input_count) > options.max_vertices)
         fail(Status::limit, {}, "triangulate: the input alone has %d vertices, over the budget of %lld",
              int(m.input_count), static_cast<long long>(options.max_vertices));
-    const tri::SizeField size(metric, scale);
+    const std::pmr::vector<double> caps = curvature_sizes(domain, scale, memory);
+    const tri::SizeField size(metric, scale, caps);
     const double area = domain.area * scale * scale;
 
     // The triangulation of the input points: about 2 triangles a point (refine reserves the rest).
@@ -107,7 +110,9 @@ TriMesh triangulate(const Domain& domain, const Metric& metric, const Triangulat
     tri::remove_exterior(m);
     progress.report(0.1);
     if (options.refine) tri::refine(m, size, options, progress, area);
+    const int32_t inputs = m.input_count;
     emit(m, scale, out);
+    order_for_locality(out, inputs, memory);
     progress.report(1);
     return out;
 }

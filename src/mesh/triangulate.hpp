@@ -29,7 +29,8 @@ struct TriangulateOptions {
 
 // Triangulates a validated domain (validate_domain) so that every loop and feature segment is a
 // union of mesh edges, no edge is longer than it needs to be for the metric's isotropic size
-// (Metric::size_at: triangles of about that edge length), and angles meet the bound. Every
+// (Metric::size_at: triangles of about that edge length) or for the curvature of smooth loops
+// (curvature_size.hpp), and angles meet the bound. Every
 // container of the result, and every scratch array, lives on memory; nothing else is allocated.
 // The result is a deterministic function of the input. Throws Failure (Status::usage for an
 // unvalidated domain or bad options, Status::limit past the vertex budget, Status::cancelled,

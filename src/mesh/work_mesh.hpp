@@ -1,5 +1,6 @@
 // The triangulator's working mesh: compact triangle arrays and the Bowyer–Watson cavity, flip and walk every phase shares (paper §4.5).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <memory_resource>
 
@@ -150,14 +151,23 @@ private:
     uint32_t walk_seed_ = 0x9e3779b9u;
 };
 
-// Scaled to the working coordinates: h(p) of the metric, isotropic.
+// Scaled to the working coordinates: h(p) of the metric, isotropic; and, where the boundary
+// curves, smaller sizes at input points that refinement grades away from them.
 class SizeField {
 public:
-    SizeField(const Metric& metric, double scale)
-        : metric_(metric), scale_(scale), inverse_(1 / scale), uniform_(metric.uniform()),
-          h_(metric.uniform_size() * scale) {}
-    bool uniform() const { return uniform_; }
+    // input_caps: per input vertex (or empty), a size limit; see curvature_size.hpp.
+    SizeField(const Metric& metric, double scale, const std::pmr::vector<double>& input_caps)
+        : metric_(metric), caps_(input_caps), scale_(scale), inverse_(1 / scale), uniform_(metric.uniform()),
+          h_(metric.uniform_size() * scale) {
+        for (double c : caps_) graded_ = graded_ || c < (uniform_ ? h_ : HUGE_VAL);
+    }
+    // One size everywhere: neither the metric nor the boundary's curvature varies it.
+    bool uniform() const { return uniform_ && !graded_; }
     double uniform_size() const { return h_; }
+    // Some input vertex has a limit below the metric: new vertices inherit sizes from their
+    // neighbours' grown by kSizeGrading a unit of distance.
+    bool graded() const { return graded_; }
+    double input_cap(int32_t v) const { return std::size_t(v) < caps_.size() ? caps_[std::size_t(v)] : HUGE_VAL; }
     double at(Vec2 p) const {
         if (uniform_) return h_;
         return metric_.size_at(inverse_ * p) * scale_;
@@ -165,10 +175,14 @@ public:
 
 private:
     const Metric& metric_;
+    const std::pmr::vector<double>& caps_;
     double scale_, inverse_;
-    bool uniform_;
+    bool uniform_, graded_ = false;
     double h_;
 };
+
+// How fast a curvature limit relaxes with distance: size <= limit + kSizeGrading * distance.
+constexpr double kSizeGrading = 0.2;
 
 // Progress reports of the whole stage; throws Failure(cancelled) when the callback says stop.
 class Progress {

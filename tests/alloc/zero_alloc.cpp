@@ -1,4 +1,4 @@
-// Proves design §4: parsing, decomposing, reporting and writing touch no global heap at all.
+// Proves design §4: parsing, decomposing (to the cross-field), reporting and writing touch no global heap at all.
 //
 // The global operator new/delete (every variant) and malloc/calloc/realloc/free/aligned_alloc/
 // posix_memalign/memalign/valloc/pvalloc are replaced here and count the calls made while a
@@ -309,16 +309,17 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     cb_options options;
     const char* text = nullptr;
     size_t length = 0;
-    int32_t loops = 0, stage = -1;
+    int32_t loops = 0, stage = -1, singularities = -1;
+    const double* theta = nullptr;
     *ok = false;
     if (cb_geometry_parse(ctx, in.text.data(), in.text.size(), in.name.c_str(), CB_FORMAT_AUTO, &g) != CB_OK) {
         *why = cb_context_errmsg(ctx);
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
-    options.until = CB_STAGE_TRIANGULATE;  // the last stage that exists so far
+    options.until = CB_STAGE_FIELD;  // the last stage that exists so far
     if (cb_decompose(ctx, g, &options, &r) != CB_OK || cb_result_stage(r, &stage) != CB_OK ||
-        stage != CB_STAGE_TRIANGULATE) {
+        stage != CB_STAGE_FIELD) {
         *why = cb_context_errmsg(ctx);
         return;
     }
@@ -345,6 +346,18 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     if (cb_result_msh(r, &text, &length) != CB_OK || length == 0 ||
         cb_result_vtk(r, &text, &length) != CB_OK || length == 0) {
         *why = "msh/vtk";
+        return;
+    }
+    if (cb_result_field_counts(r, &singularities, nullptr, nullptr) != CB_OK || singularities < 0 ||
+        (singularities > 0 &&
+         cb_result_singularity(r, singularities - 1, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_OK) ||
+        cb_result_crosses(r, &theta, nullptr, nullptr) != CB_OK || theta == nullptr) {
+        *why = "field views";
+        return;
+    }
+    // A failing view (index out of range) sets a message, still without the heap.
+    if (cb_result_singularity(r, singularities, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_ERR_USAGE) {
+        *why = "field view out of range";
         return;
     }
     *ok = true;

@@ -115,12 +115,13 @@ static void test_decompose_and_report(cb_context* ctx) {
     CHECK(cb_result_svg(r, &svg, &length) == CB_OK);
     CHECK(svg != NULL && starts_with(svg, "<svg"));
 
-    /* The stages after geometry do not exist yet. */
-    options.until = CB_STAGE_MESH;
+    /* The stages after the field do not exist yet. */
+    options.until = CB_STAGE_LAYOUT;
     r = (cb_result*)&options;
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_NOT_IMPLEMENTED);
     CHECK(r == NULL);
     CHECK(strstr(cb_context_errmsg(ctx), "not implemented") != NULL);
+    CHECK(strstr(cb_context_errmsg(ctx), "layout") != NULL);
 }
 
 static void test_parse_error(cb_context* ctx) {
@@ -245,6 +246,160 @@ static void test_out_of_memory(void) {
     cb_context_destroy(ctx);
 }
 
+/* Loads folder/name into ctx and decomposes it until the given stage; NULL on failure. */
+static cb_result* decompose_file(cb_context* ctx, const char* folder, const char* name, int32_t until) {
+    char path[1024];
+    cb_geometry* g = NULL;
+    cb_result* r = NULL;
+    cb_options options;
+    sprintf(path, "%.900s/%s", folder, name);
+    if (cb_geometry_load(ctx, path, &g) != CB_OK) {
+        fprintf(stderr, "c_api: %s\n", cb_context_errmsg(ctx));
+        return NULL;
+    }
+    cb_options_init(&options, sizeof options);
+    options.until = until;
+    if (cb_decompose(ctx, g, &options, &r) != CB_OK) {
+        fprintf(stderr, "c_api: %s: %s\n", name, cb_context_errmsg(ctx));
+        return NULL;
+    }
+    return r;
+}
+
+/* Poincare-Hopf (design section 5) from the accessors: -sum k + sum (2 - n_c) == 4 chi. */
+static int poincare_hopf_holds(const cb_result* r) {
+    int32_t ns = 0, nc = 0, chi = 0, i, k, n_c, sum = 0;
+    if (cb_result_field_counts(r, &ns, &nc, &chi) != CB_OK) return 0;
+    for (i = 0; i < ns; ++i) {
+        if (cb_result_singularity(r, i, &k, NULL, NULL, NULL, NULL) != CB_OK) return 0;
+        sum -= k;
+    }
+    for (i = 0; i < nc; ++i) {
+        if (cb_result_field_corner(r, i, NULL, NULL, &n_c) != CB_OK) return 0;
+        sum += 2 - n_c;
+    }
+    return sum == 4 * chi;
+}
+
+/* The cross-field accessors: usage before the stage, values, ranges, NULL outs. */
+static void test_field(const char* folder) {
+    cb_context* ctx = NULL;
+    cb_result* r;
+    int32_t ns = -7, nc = -7, chi = -7, i, k = 99, t = 99, v = 99, n_c = 99, nv = 0, nt = 0, n1 = 0;
+    double x = 99, y = 99, z = 99, angle = 99;
+    const double* theta = NULL;
+    const double* frames = NULL;
+    const double* xy = NULL;
+    const int32_t* tri = NULL;
+
+    /* A heap context: fields of the examples need more than the static megabyte. */
+    CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
+    if (!ctx) return;
+
+    /* Before the field stage: CB_ERR_USAGE with a message, outs left alone. */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_TRIANGULATE);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_field_counts(r, &ns, &nc, &chi) == CB_ERR_USAGE);
+        CHECK(ns == -7 && nc == -7 && chi == -7);
+        CHECK(strstr(cb_context_errmsg(ctx), "field stage") != NULL);
+        CHECK(cb_result_singularity(r, 0, &k, &x, &y, &z, &t) == CB_ERR_USAGE);
+        CHECK(k == 99 && t == 99 && x == 99);
+        CHECK(cb_result_field_corner(r, 0, &v, &angle, &n_c) == CB_ERR_USAGE);
+        CHECK(v == 99 && n_c == 99);
+        CHECK(cb_result_crosses(r, &theta, &frames, &nv) == CB_ERR_USAGE);
+        CHECK(theta == NULL && frames == NULL && nv == 0);
+    }
+    CHECK(cb_result_field_counts(NULL, &ns, &nc, &chi) == CB_ERR_USAGE);
+    CHECK(cb_result_singularity(NULL, 0, &k, &x, &y, &z, &t) == CB_ERR_USAGE);
+    CHECK(cb_result_field_corner(NULL, 0, &v, &angle, &n_c) == CB_ERR_USAGE);
+    CHECK(cb_result_crosses(NULL, &theta, &frames, &nv) == CB_ERR_USAGE);
+
+    /* The square: no singularity, four corners of 90 degrees with n_c = 1, chi = 1. */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_FIELD);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_field_counts(r, &ns, &nc, &chi) == CB_OK);
+        CHECK(ns == 0);
+        CHECK(chi == 1);
+        CHECK(cb_result_triangles(r, &xy, &nv, &tri, &nt) == CB_OK);
+        for (i = 0; i < nc; ++i) {
+            CHECK(cb_result_field_corner(r, i, &v, &angle, &n_c) == CB_OK);
+            CHECK(v >= 0 && v < nv);
+            if (n_c == 1 && v >= 0 && v < nv) {
+                ++n1;
+                CHECK(angle > 89.999 && angle < 90.001);
+                CHECK((xy[2 * v] == 0 || xy[2 * v] == 1) && (xy[2 * v + 1] == 0 || xy[2 * v + 1] == 1));
+            }
+        }
+        CHECK(nc == 4 && n1 == 4);
+        CHECK(cb_result_singularity(r, 0, &k, &x, &y, &z, &t) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "out of range") != NULL);
+        CHECK(cb_result_field_corner(r, 4, &v, &angle, &n_c) == CB_ERR_USAGE);
+        CHECK(cb_result_field_corner(r, -1, &v, &angle, &n_c) == CB_ERR_USAGE);
+        /* Any out may be NULL. */
+        CHECK(cb_result_field_counts(r, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_field_corner(r, 0, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_crosses(r, NULL, NULL, NULL) == CB_OK);
+        CHECK(strcmp(cb_context_errmsg(ctx), "") == 0);
+        CHECK(poincare_hopf_holds(r));
+    }
+
+    /* The disk: four 3-valent singularities inside it, at triangle centroids. */
+    r = decompose_file(ctx, folder, "disk.cbg", CB_STAGE_FIELD);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_field_counts(r, &ns, &nc, &chi) == CB_OK);
+        CHECK(ns == 4);
+        CHECK(chi == 1);
+        CHECK(cb_result_triangles(r, &xy, &nv, &tri, &nt) == CB_OK);
+        for (i = 0; i < ns; ++i) {
+            CHECK(cb_result_singularity(r, i, &k, &x, &y, &z, &t) == CB_OK);
+            CHECK(k == -1);
+            CHECK(x * x + y * y < 1);
+            CHECK(z == 0);
+            CHECK(t >= 0 && t < nt);
+            if (t >= 0 && t < nt) {
+                const int32_t* c = tri + 3 * t;
+                double cx = (xy[2 * c[0]] + xy[2 * c[1]] + xy[2 * c[2]]) / 3;
+                double cy = (xy[2 * c[0] + 1] + xy[2 * c[1] + 1] + xy[2 * c[2] + 1]) / 3;
+                CHECK(x > cx - 1e-12 && x < cx + 1e-12 && y > cy - 1e-12 && y < cy + 1e-12);
+            }
+        }
+        CHECK(cb_result_singularity(r, 4, &k, &x, &y, &z, &t) == CB_ERR_USAGE);
+        CHECK(cb_result_singularity(r, 0, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_crosses(r, &theta, &frames, &nv) == CB_OK);
+        CHECK(theta != NULL && frames != NULL && nv > 0);
+        if (theta && frames) {
+            int ok = 1;
+            for (i = 0; i < nv; ++i) {
+                const double* f = frames + 9 * i;
+                ok = ok && theta[i] >= 0 && theta[i] < 1.5707963267948966;
+                ok = ok && f[0] == 1 && f[1] == 0 && f[2] == 0 && f[3] == 0 && f[4] == 1 && f[5] == 0 &&
+                     f[6] == 0 && f[7] == 0 && f[8] == 1;
+            }
+            CHECK(ok);
+        }
+        CHECK(poincare_hopf_holds(r));
+    }
+
+    /* The square with a circular hole: an annulus (chi = 0), four 5-valent singularities. */
+    r = decompose_file(ctx, folder, "square_hole.cbg", CB_STAGE_FIELD);
+    CHECK(r != NULL);
+    if (r) {
+        int32_t plus = 0;
+        CHECK(cb_result_field_counts(r, &ns, &nc, &chi) == CB_OK);
+        CHECK(chi == 0);
+        for (i = 0; i < ns; ++i) {
+            CHECK(cb_result_singularity(r, i, &k, NULL, NULL, NULL, NULL) == CB_OK);
+            plus += k == 1;
+        }
+        CHECK(ns == 4 && plus == 4);
+        CHECK(poincare_hopf_holds(r));
+    }
+    cb_context_destroy(ctx);
+}
+
 static void test_status_and_version(void) {
     cb_status code;
     CHECK(cb_version_number() == CB_VERSION_NUMBER);
@@ -283,6 +438,7 @@ int main(int argc, char** argv) {
         cb_context_destroy(ctx);
     }
     test_out_of_memory();
+    test_field(folder);
 
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

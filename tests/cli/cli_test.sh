@@ -161,6 +161,45 @@ check "--size in the report" has "$OUT" '"target_size": 0.125'
 check "--w1 in the report" has "$OUT" '"w1": 3'
 check "--w2 in the report" has "$OUT" '"w2": 4'
 
+# --- the field stage: exit 0, every file, the report's field keys ------------------------
+
+# The number of singularities with index k in a one-line report.
+count_k() { grep -o "\"k\": $2," "$1" | wc -l | tr -d ' '; }
+
+for name in square disk lshape square_hole naca0012 feature; do
+    dir=$TMP/field_$name
+    run 0 "$name --until field" --until field --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
+        "$EXAMPLES/$name.cbg"
+    check "$name field: SVG of the field" has "$dir/$name.svg" "crossblock cross-field"
+    check "$name field: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name field: msh written" has "$dir/$name.msh" '$MeshFormat'
+    check "$name field: vtk has the crosses" has "$dir/$name.vtk" "VECTORS cross double"
+    check "$name field: vtk has the distance" has "$dir/$name.vtk" "SCALARS distance double 1"
+    check "$name field: vtk has the singularity index" has "$dir/$name.vtk" "SCALARS singularity_index int 1"
+    check "$name field: report is JSON" json_ok "$dir/$name.json"
+    check "$name field: report status ok" has "$dir/$name.json" '"status": "ok"'
+    for key in '"field": {"singularities": \[' '"euler_characteristic": ' '"corners": \[' \
+        '"negative": ' '"positive": ' '"cancelled_pairs": ' '"smooth_iterations": ' \
+        '"smooth_updates": ' '"triangulation": {' '"field": [0-9]'; do
+        check "$name field: report has $key" has "$dir/$name.json" "$key"
+    done
+    check "$name field: Poincare-Hopf holds" has "$dir/$name.json" '"poincare_hopf_ok": true'
+    check "$name field: no layout key" lacks "$dir/$name.json" '"layout"'
+done
+check "square: no singularity" lacks "$TMP/field_square/square.json" '"k": '
+check "square: Euler characteristic 1" has "$TMP/field_square/square.json" '"euler_characteristic": 1'
+check "square: 4 corners with n 1" same_text "$(grep -o '"n": 1}' "$TMP/field_square/square.json" | wc -l | tr -d ' ')" 4
+check "disk: 4 singularities" same_text "$(grep -o '"k": ' "$TMP/field_disk/disk.json" | wc -l | tr -d ' ')" 4
+check "disk: all of them 3-valent (k = -1)" same_text "$(count_k "$TMP/field_disk/disk.json" -1)" 4
+check "disk: negative 4" has "$TMP/field_disk/disk.json" '"negative": 4'
+check "square_hole: Euler characteristic 0" has "$TMP/field_square_hole/square_hole.json" '"euler_characteristic": 0'
+
+# --smooth reaches the field stage: no smoothing at all with 0.
+run 0 "--smooth 0" --until field --smooth 0 --quiet --report - "$EXAMPLES/disk.cbg"
+check "--smooth 0: no smoothing iteration ran" has "$OUT" '"smooth_iterations": 0,'
+check "--smooth 0: no update" has "$OUT" '"smooth_updates": 0'
+check "--smooth 0: Poincare-Hopf still holds" has "$OUT" '"poincare_hopf_ok": true'
+
 # --- a stage that does not exist yet: exit 3 ----------------------------------------------
 
 run 3 "default until (mesh)" --report "$TMP/mesh.json" "$EXAMPLES/square.cbg"
@@ -172,8 +211,9 @@ check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": 
 status=$(status_of "$TMP/mesh.json")
 message=$(head -n 1 "$ERR")
 check "mesh: failure status holds the message" same_text "$status" "$message"
-run 3 "--until field" --until field "$EXAMPLES/square.cbg"
-check "field: names the stage" has "$ERR" "field"
+check "mesh: the message names the first missing stage" has "$ERR" "layout"
+run 3 "--until layout" --until layout "$EXAMPLES/square.cbg"
+check "layout: names the stage" has "$ERR" "the layout stage is not implemented"
 run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh --vtk -o "$TMP/tri" "$EXAMPLES/square_hole.cbg"
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
@@ -181,7 +221,7 @@ check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GR
 run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
 check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
 run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
-check "--report - on failure prints the failure report" has "$OUT" '"status": "the field stage is not implemented'
+check "--report - on failure prints the failure report" has "$OUT" '"status": "the layout stage is not implemented'
 run 3 "surface input" --until geometry "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 

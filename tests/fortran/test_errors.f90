@@ -191,6 +191,14 @@ contains
     call check_status(ierr, CB_ERR_USAGE, "svg of a null result")
     call cbf_result_geometry(r, g2, ierr)
     call check_status(ierr, CB_ERR_USAGE, "geometry of a null result")
+    call cbf_result_field_counts(r, line, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "field counts of a null result")
+    call cbf_result_singularity(r, 1, line, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a singularity of a null result")
+    call cbf_result_field_corner(r, 1, line, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a field corner of a null result")
+    call cbf_result_crosses(r, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "the crosses of a null result")
   end subroutine test_null_handles
 
   ! A stage this version does not implement yet fails with CB_ERR_NOT_IMPLEMENTED, a message
@@ -200,8 +208,10 @@ contains
     type(cbf_result) :: r
     type(cb_options) :: options, blank
     integer :: stage
-    call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
+    ! Each run in a fresh arena: a field of the disk is most of the fixed megabyte.
     do stage = CB_STAGE_TRIANGULATE, CB_STAGE_MESH
+      call cbf_context_reset(ctx)
+      call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
       call cbf_decompose(ctx, g, r, until=stage, ierr=ierr)
       if (ierr == CB_OK) then
         call check(cbf_result_stage(r) == stage, "an implemented stage gives its result")
@@ -211,6 +221,8 @@ contains
         call check(index(cbf_context_errmsg(ctx), "not implemented") > 0, "the message says not implemented")
       end if
     end do
+    call cbf_context_reset(ctx)
+    call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
     call cbf_decompose(ctx, g, r, ierr=ierr) ! the default: every stage up to the mesh
     call check(ierr == CB_OK .or. ierr == CB_ERR_NOT_IMPLEMENTED, "the default stages")
     call cbf_decompose(ctx, g, r, until=CB_STAGE_MESH + 1, ierr=ierr)

@@ -1,6 +1,7 @@
 ! Results from Fortran (design §3, §7): cb_options and its defaults, cbf_decompose until the
 ! geometry stage, every result accessor of this version (stage, geometry, report, SVG; the
-! triangulation, its adjacency, MSH and VTK once that stage runs), a progress callback that
+! triangulation, its adjacency, MSH and VTK once that stage runs; the cross-field's counts,
+! singularities, corners and crosses, 1-based, with Poincare-Hopf), a progress callback that
 ! goes on or cancels, a metric callback, the version, and the raw cb_* interfaces with their
 ! 0-based indices. Run: fortran_results examples/geometries
 module callbacks
@@ -81,6 +82,10 @@ program test_results
   call test_progress()
   call test_metric_fn()
   call test_triangulation()
+  call test_field_before_the_stage()
+  call test_field("square.cbg", 1, 0, 0, 4)
+  call test_field("disk.cbg", 1, 4, 0, 0)
+  call test_field("square_hole.cbg", 0, 0, 4, -1)
   call test_raw_interfaces()
 
   call cbf_context_destroy(ctx)
@@ -295,6 +300,128 @@ contains
     call check(index(cbf_result_report(r), '"triangulation"') > 0, "the report has the triangulation")
   end subroutine test_triangulation
 
+  ! Before the field stage every field accessor is CB_ERR_USAGE, and the outs say "nothing".
+  subroutine test_field_before_the_stage()
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: theta(:), frames(:, :, :)
+    integer :: ns, nc, chi, k, t, v, n_c
+    real(c_double) :: x, angle
+    call cbf_geometry_load(ctx, dir // "/square.cbg", g)
+    call cbf_decompose(ctx, g, r, until=CB_STAGE_TRIANGULATE, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose the square until triangulate")
+    if (ierr /= CB_OK) return
+    ns = 7
+    call cbf_result_field_counts(r, ns, nc, chi, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no field counts at the triangulate stage")
+    call check(ns == 0 .and. nc == 0 .and. chi == 0, "and zero counts")
+    call check(index(cbf_context_errmsg(ctx), "field stage") > 0, "the message names the field stage")
+    call cbf_result_singularity(r, 1, k, x=x, triangle=t, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no singularity at the triangulate stage")
+    call check(t == 0, "and triangle 0 (none)")
+    call cbf_result_field_corner(r, 1, v, angle, n_c, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no field corner at the triangulate stage")
+    call check(v == 0, "and vertex 0 (none)")
+    call cbf_result_crosses(r, theta, frames, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no crosses at the triangulate stage")
+    call check(size(theta) == 0 .and. size(frames, 3) == 0, "and empty arrays")
+  end subroutine test_field_before_the_stage
+
+  ! The field of an example, seen from Fortran: counts (chi, singularities with k = -1 and
+  ! +1, field corners with n_c = 1; -1 means "any number"), Poincare-Hopf, 1-based triangle
+  ! and vertex numbers that agree with cbf_result_triangles, out-of-range numbers, the crosses.
+  ! A heap context of its own: a field needs more than the fixed megabyte of the others.
+  subroutine test_field(name, chi_expected, negative, positive, corners_n1)
+    character(len=*), intent(in) :: name
+    integer, intent(in) :: chi_expected, negative, positive, corners_n1
+    real(c_double), parameter :: pi = 3.14159265358979323846_c_double
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: xy(:, :), theta(:), frames(:, :, :)
+    integer, allocatable :: t(:, :)
+    integer :: ns, nc, chi, i, k, tri, v, n_c, sum_k, sum_corners, bad, n_minus, n_plus, n_one
+    real(c_double) :: x, y, z, angle, cx, cy
+    character(len=:), allocatable :: json
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/" // name, g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_FIELD, ierr=ierr)
+    call check_status(ierr, CB_OK, name // ": decompose until field")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    call check(cbf_result_stage(r) == CB_STAGE_FIELD, name // ": the stage completed is field")
+    call cbf_result_triangles(r, xy, t)
+    call cbf_result_field_counts(r, ns, nc, chi, ierr)
+    call check_status(ierr, CB_OK, name // ": field counts")
+    call check(chi == chi_expected, name // ": the Euler characteristic")
+
+    ! Singularities 1..ns: k, the centroid of a 1-based triangle.
+    sum_k = 0
+    bad = 0
+    n_minus = 0
+    n_plus = 0
+    do i = 1, ns
+      call cbf_result_singularity(r, i, k, x, y, z, tri, ierr)
+      if (ierr /= CB_OK .or. tri < 1 .or. tri > size(t, 2)) then
+        bad = bad + 1
+        cycle
+      end if
+      cx = sum(xy(1, t(:, tri))) / 3
+      cy = sum(xy(2, t(:, tri))) / 3
+      if (abs(x - cx) > 1e-12_c_double * (1 + abs(cx)) .or. abs(y - cy) > 1e-12_c_double * (1 + abs(cy)) &
+          .or. z /= 0) bad = bad + 1
+      sum_k = sum_k + k
+      if (k == -1) n_minus = n_minus + 1
+      if (k == 1) n_plus = n_plus + 1
+    end do
+    call check(bad == 0, name // ": each singularity at the centroid of its 1-based triangle")
+    call check(n_minus == negative .and. n_plus == positive .and. ns == negative + positive, &
+               name // ": the singularities expected")
+
+    ! Corners 1..nc: 1-based vertices, angles, n_c; then Poincare-Hopf (design §5).
+    sum_corners = 0
+    bad = 0
+    n_one = 0
+    do i = 1, nc
+      call cbf_result_field_corner(r, i, v, angle, n_c, ierr)
+      if (ierr /= CB_OK .or. v < 1 .or. v > size(xy, 2) .or. .not. (angle > 0 .and. angle <= 360)) &
+          bad = bad + 1
+      sum_corners = sum_corners + (2 - n_c)
+      if (n_c == 1) then
+        n_one = n_one + 1
+        if (abs(angle - 90) > 1e-9_c_double) bad = bad + 1
+      end if
+    end do
+    call check(bad == 0, name // ": field corners at 1-based vertices, with their angles")
+    if (corners_n1 >= 0) call check(n_one == corners_n1, name // ": the corners with n_c = 1")
+    call check(-sum_k + sum_corners == 4 * chi, name // ": Poincare-Hopf, -sum k + sum (2 - n_c) = 4 chi")
+    json = cbf_result_report(r)
+    call check(index(json, '"poincare_hopf_ok": true') > 0, name // ": the report agrees")
+
+    ! Out of range, on both sides.
+    call cbf_result_singularity(r, ns + 1, k, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": singularity ns + 1 does not exist")
+    call check(index(cbf_context_errmsg(heap), "out of range") > 0, name // ": the message says out of range")
+    call cbf_result_singularity(r, 0, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": singularity 0 does not exist (1-based)")
+    call cbf_result_field_corner(r, nc + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": corner nc + 1 does not exist")
+
+    ! Crosses: one per vertex, in [0, pi/2), planar frames.
+    call cbf_result_crosses(r, theta, frames, ierr)
+    call check_status(ierr, CB_OK, name // ": crosses")
+    call check(size(theta) == size(xy, 2) .and. all(shape(frames) == [3, 3, size(xy, 2)]), &
+               name // ": theta(nv) and frames(3, 3, nv)")
+    call check(all(theta >= 0 .and. theta < pi / 2), name // ": theta in [0, pi/2)")
+    call check(all(frames(1, 1, :) == 1 .and. frames(2, 1, :) == 0 .and. frames(3, 1, :) == 0) .and. &
+               all(frames(1, 2, :) == 0 .and. frames(2, 2, :) == 1 .and. frames(3, 2, :) == 0) .and. &
+               all(frames(1, 3, :) == 0 .and. frames(2, 3, :) == 0 .and. frames(3, 3, :) == 1), &
+               name // ": planar frames are u = x, v = y, n = z")
+    call cbf_context_destroy(heap)
+  end subroutine test_field
+
   ! The raw layer: C's names, arguments and 0-based indices.
   subroutine test_raw_interfaces()
     type(c_ptr) :: g, r, xy, text, options_ptr
@@ -338,6 +465,48 @@ contains
     call check(.not. c_associated(r), "raw: no result")
     call check(c_associated(cb_context_errmsg(ctx%ptr)), "raw errmsg is never NULL")
     call check(c_associated(cb_status_string(CB_ERR_IO)), "raw status string")
+    call test_raw_field()
   end subroutine test_raw_interfaces
+
+  ! The raw field interfaces: 0-based, the friendly ones' numbers minus 1.
+  subroutine test_raw_field()
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    type(c_ptr) :: theta, frames
+    real(c_double), pointer :: th(:)
+    real(c_double), allocatable :: friendly_theta(:)
+    integer(c_int32_t) :: ns, nc, chi, k, tri, vertex, n_c, nv
+    real(c_double) :: x, y, z, angle
+    integer :: friendly_tri, friendly_vertex
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/disk.cbg", g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_FIELD, ierr=ierr)
+    call check_status(ierr, CB_OK, "raw field: decompose the disk")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    call check_status(int(cb_result_field_counts(r%ptr, ns, nc, chi)), CB_OK, "raw field counts")
+    call check(ns == 4 .and. chi == 1, "raw field counts: 4 singularities, chi 1")
+    call check_status(int(cb_result_singularity(r%ptr, 0_c_int32_t, k, x, y, z, tri)), CB_OK, "raw singularity 0")
+    call cbf_result_singularity(r, 1, triangle=friendly_tri)
+    call check(tri == friendly_tri - 1, "raw singularity 0 is friendly 1, its triangle 0-based")
+    call check_status(int(cb_result_singularity(r%ptr, ns, k, x, y, z, tri)), CB_ERR_USAGE, &
+                      "raw singularity ns does not exist")
+    if (nc > 0) then
+      call check_status(int(cb_result_field_corner(r%ptr, 0_c_int32_t, vertex, angle, n_c)), CB_OK, "raw corner 0")
+      call cbf_result_field_corner(r, 1, vertex=friendly_vertex)
+      call check(vertex == friendly_vertex - 1, "raw corner 0 is friendly 1, its vertex 0-based")
+    end if
+    call check_status(int(cb_result_field_corner(r%ptr, nc, vertex, angle, n_c)), CB_ERR_USAGE, &
+                      "raw corner nc does not exist")
+    call check_status(int(cb_result_crosses(r%ptr, theta, frames, nv)), CB_OK, "raw crosses")
+    call c_f_pointer(theta, th, [int(nv)])
+    call cbf_result_crosses(r, friendly_theta)
+    call check(size(friendly_theta) == nv, "raw crosses: as many as the friendly copy")
+    if (size(friendly_theta) == nv) call check(all(th == friendly_theta), "raw crosses: the same values")
+    call cbf_context_destroy(heap)
+  end subroutine test_raw_field
 
 end program test_results

@@ -1,0 +1,172 @@
+// Benchmark of the field stage (paper §4.6-4.8): a square with a 4 x 4 grid of circular holes, 100k to 4M triangles; prints propagation and smoothing times, singularities and n log n scaling, asserts nothing.
+//
+// Build: make build/bench/field      Run: build/bench/field [triangles ...]   (default 100000 1000000 4000000)
+// The target: fast marching + 3 smoothing iterations at 1M triangles in <= 1 s.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory_resource>
+#include <new>
+#include <string>
+
+#include "core/failure.hpp"
+#include "field/cross_field.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/metric.hpp"
+#include "geometry/parse.hpp"
+#include "mesh/triangulate.hpp"
+
+namespace {
+
+// Counts what passes through to the heap: the peak of live bytes is the memory a run needs.
+class CountingResource final : public std::pmr::memory_resource {
+public:
+    std::size_t live = 0, peak = 0, calls = 0;
+    void reset_peak() { peak = live; }
+
+private:
+    void* do_allocate(std::size_t bytes, std::size_t align) override {
+        void* p = std::pmr::new_delete_resource()->allocate(bytes, align);
+        live += bytes;
+        ++calls;
+        if (live > peak) peak = live;
+        return p;
+    }
+    void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
+        std::pmr::new_delete_resource()->deallocate(p, bytes, align);
+        live -= bytes;
+    }
+    bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override {
+        return this == &other;
+    }
+};
+
+constexpr int kGrid = 4;          // holes per side
+constexpr double kSide = 4;       // the square [0, 4]^2
+constexpr double kRadius = 0.25;  // each hole, centred in its unit cell
+
+// The domain's text at target size h: circles with enough points for h.
+std::string domain_text(double h) {
+    std::string text = "crossblock 1\n";
+    char line[160];
+    std::snprintf(line, sizeof line, "size %.17g\nrect 0 0 %g %g\n", h, kSide, kSide);
+    text += line;
+    const int points = std::max(32, int(std::ceil(2 * 3.14159265358979323846 * kRadius / h)));
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            std::snprintf(line, sizeof line, "circle %g %g %g %d\n", (kSide / kGrid) * (i + 0.5),
+                          (kSide / kGrid) * (j + 0.5), kRadius, points);
+            text += line;
+        }
+    return text;
+}
+
+struct Run {
+    bool ok = false;
+    std::string error;
+    int32_t triangles = 0, vertices = 0;
+    double triangulate_s = 0, field_s = 0, propagate_ms = 0, smooth_ms = 0;
+    int64_t smooth_updates = 0;
+    int32_t iterations = 0, singularities = 0, plus = 0, minus = 0, cancelled = 0, corners = 0, euler = 0;
+    bool poincare_hopf = false;
+    std::size_t field_peak = 0;  // bytes the field stage added to the mesh's
+};
+
+Run run(double h) {
+    Run r;
+    std::pmr::monotonic_buffer_resource domain_memory;
+    crossblock::Domain domain(&domain_memory);
+    domain.name = "square with 16 holes";
+    const std::string text = domain_text(h);
+    try {
+        crossblock::parse_cbg(domain, text.data(), text.size());
+        crossblock::validate_domain(domain);
+        crossblock::Metric metric(domain);
+        CountingResource counting;
+        auto t0 = std::chrono::steady_clock::now();
+        crossblock::TriMesh mesh = crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &counting);
+        auto t1 = std::chrono::steady_clock::now();
+        r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
+        r.triangles = mesh.triangle_count();
+        r.vertices = mesh.vertex_count();
+        const std::size_t before = counting.live;
+        counting.reset_peak();
+        auto t2 = std::chrono::steady_clock::now();
+        crossblock::CrossField field =
+            crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
+        auto t3 = std::chrono::steady_clock::now();
+        r.field_s = std::chrono::duration<double>(t3 - t2).count();
+        r.field_peak = counting.peak - before;
+        r.propagate_ms = field.propagate_ms;
+        r.smooth_ms = field.smooth_ms;
+        r.smooth_updates = field.smooth_updates;
+        r.iterations = field.smooth_iterations_run;
+        r.singularities = int32_t(field.singularities.size());
+        r.plus = field.singularity_count(1);
+        r.minus = field.singularity_count(-1);
+        r.cancelled = field.cancelled_pairs;
+        r.corners = int32_t(field.corners.size());
+        r.euler = field.euler_characteristic;
+        r.poincare_hopf = field.poincare_hopf_ok;
+        r.ok = true;
+    } catch (const crossblock::Failure& f) {
+        r.error = f.message();
+    } catch (const std::bad_alloc&) {
+        r.error = "out of memory";
+    }
+    return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    double targets[16] = {1e5, 1e6, 4e6};
+    int n_targets = 3;
+    if (argc > 1) {
+        n_targets = 0;
+        for (int i = 1; i < argc && n_targets < 16; ++i) targets[n_targets++] = std::atof(argv[i]);
+    }
+    // Triangles per area / (sqrt(3)/4 h^2), measured once on a small mesh, turns a wanted count
+    // into a size.
+    const double kEquilateral = 0.4330127018922193;
+    const double area = kSide * kSide - kGrid * kGrid * 3.14159265358979323846 * kRadius * kRadius;
+    const double probe_h = std::sqrt(area / (kEquilateral * 2e4));
+    Run probe = run(probe_h);
+    if (!probe.ok) {
+        std::printf("field bench: the probe run failed: %s\n", probe.error.c_str());
+        return 0;
+    }
+    const double ratio = probe.triangles / 2e4;
+    std::printf("field bench: [0,4]^2 with a 4 x 4 grid of circular holes (r = 0.25), uniform size, default options "
+                "(w1 = w2 = 50, 3 smoothing iterations);\n  expected: 64 singularities of k = +1 (chi = -15, four n = 1 corners); "
+                "target: propagation + smoothing <= 1 s at 1M triangles\n");
+    std::printf("%10s %9s %8s %9s %9s %9s %9s %11s %5s %6s %5s %5s %4s %7s %11s %7s\n", "triangles", "vertices", "tri_s",
+                "prop_ms", "smooth_ms", "field_ms", "sum_ms", "updates", "iter", "sing", "k=+1", "k=-1", "PH",
+                "B/tri", "ms/NlogN x", "prop x");
+    double base_per = 0, base_prop = 0;
+    for (int i = 0; i < n_targets; ++i) {
+        const double h = std::sqrt(ratio * area / (kEquilateral * targets[i]));
+        Run r = run(h);
+        if (!r.ok) {
+            std::printf("%10.0f failed: %s\n", targets[i], r.error.c_str());
+            continue;
+        }
+        const double n = r.triangles;
+        const double per = r.field_s / (n * std::log2(n));
+        const double prop_per = r.propagate_ms / (n * std::log2(n));
+        if (base_per == 0) base_per = per, base_prop = prop_per;
+        std::printf("%10d %9d %8.3f %9.1f %9.1f %9.1f %9.1f %11lld %5d %6d %5d %5d %4s %7.1f %11.2f %7.2f\n", r.triangles,
+                    r.vertices, r.triangulate_s, r.propagate_ms, r.smooth_ms, r.field_s * 1e3,
+                    r.propagate_ms + r.smooth_ms, (long long)r.smooth_updates, r.iterations, r.singularities, r.plus,
+                    r.minus, r.poincare_hopf ? "ok" : "NO", double(r.field_peak) / n, per / base_per, prop_per / base_prop);
+        if (r.triangles > 700000 && r.triangles < 1400000)
+            std::printf("%10s propagation + smoothing at %.2fM triangles: %.0f ms (target <= 1000 ms scaled: %.0f ms)\n", "",
+                        n / 1e6, r.propagate_ms + r.smooth_ms, 1000 * n / 1e6);
+    }
+    std::printf("ms/NlogN x: whole field stage time per (N log2 N), prop x: propagation alone, relative to the first row\n"
+                "  (1.00 = n log n scaling); sum_ms = prop_ms + smooth_ms, field_ms = the whole compute_cross_field call;\n"
+                "  B/tri = peak bytes the field stage added, per triangle\n");
+    return 0;
+}

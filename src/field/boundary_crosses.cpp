@@ -1,0 +1,151 @@
+// Step 2 of Alg. 1: crosses fixed on loops and features, aligned with the boundary, and Eq. 10 at corners (paper §4.2).
+#include <cmath>
+
+#include "core/failure.hpp"
+#include "field/angles.hpp"
+#include "field/field_steps.hpp"
+
+namespace crossblock {
+
+namespace {
+
+int32_t corner_of(const TriMesh& m, int32_t t, int32_t v) {
+    const int32_t* tri = &m.triangles[std::size_t(3 * t)];
+    return tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+}
+
+// The angle at v of triangle t, between its edges to a and b.
+double angle_at(Vec2 v, Vec2 a, Vec2 b) {
+    Vec2 p = a - v, q = b - v;
+    return std::atan2(cross(p, q), dot(p, q));
+}
+
+struct Fan {
+    double start = 0;  // direction of the first edge
+    double angle = 0;  // counter-clockwise through the domain to the last edge
+    int32_t first_edge = -1, last_edge = -1;
+};
+
+// The fans round v: maximal runs of triangles joined across edges that are not cut. A fan
+// starts at the triangle whose clockwise edge is cut, so fans come in the order of their first
+// triangles in the vertex's triangle list: deterministic.
+template <class Visit>
+void for_each_fan(const TriMesh& m, const CrossField& f, int32_t v, Visit&& visit) {
+    const MeshEdges& e = f.edges;
+    const int32_t begin = e.vertex_triangle_start[std::size_t(v)];
+    const int32_t end = e.vertex_triangle_start[std::size_t(v) + 1];
+    const Vec2 pv = m.vertices[std::size_t(v)];
+    for (int32_t s = begin; s < end; ++s) {
+        int32_t t = e.vertex_triangles[std::size_t(s)];
+        int32_t i = corner_of(m, t, v);
+        // Triangle (v, a, b) turns counter-clockwise from edge va to edge vb; va is opposite b.
+        if (!edge_is_cut(m.edge_tags[std::size_t(3 * t + (i + 2) % 3)])) continue;
+        Fan fan;
+        fan.first_edge = e.triangle_edges[std::size_t(3 * t + (i + 2) % 3)];
+        fan.start = direction_in_frame(f, v, pv, m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])]);
+        for (int32_t steps = 0;; ++steps) {
+            if (steps > end - begin)
+                throw Failure(Status::internal, {}, "field: a fan round a boundary vertex does not close");
+            Vec2 a = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])];
+            Vec2 b = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 2) % 3)])];
+            fan.angle += angle_at(pv, a, b);
+            std::size_t vb = std::size_t(3 * t + (i + 1) % 3);  // edge vb is opposite a
+            if (edge_is_cut(m.edge_tags[vb])) {
+                fan.last_edge = e.triangle_edges[vb];
+                break;
+            }
+            t = m.neighbours[vb];
+            i = corner_of(m, t, v);
+        }
+        visit(fan);
+    }
+}
+
+// The quarter turns a cross makes across a fan, seen from the boundary on both sides:
+// angle - (misfit at the first edge) + (misfit at the last) is a whole number of quarter turns.
+// The misfits are those find_singularities gives the cut edges, so Poincare-Hopf adds up.
+int32_t quarter_turns(const TriMesh& m, const CrossField& f, int32_t v, const Fan& fan) {
+    double misfit_first = boundary_misfit(m, f, v, fan.first_edge);
+    double misfit_last = boundary_misfit(m, f, v, fan.last_edge);
+    return int32_t(std::lround((fan.angle - misfit_first + misfit_last) / kQuarterTurn));
+}
+
+}  // namespace
+
+double boundary_misfit(const TriMesh& m, const CrossField& f, int32_t v, int32_t edge) {
+    const int32_t a = f.edges.edge_vertices[std::size_t(2 * edge)], b = f.edges.edge_vertices[std::size_t(2 * edge + 1)];
+    return reduce_quarter(f.theta[std::size_t(v)] -
+                          direction_in_frame(f, v, m.vertices[std::size_t(a)], m.vertices[std::size_t(b)]));
+}
+
+void assign_boundary_crosses(const Domain& domain, const TriMesh& m, CrossField& f,
+                             std::pmr::memory_resource* memory) {
+    const std::size_t nv = m.vertices.size();
+    f.theta.assign(nv, 0.0);
+    f.fixed.assign(nv, 0);
+    f.corners.clear();
+
+    // Loop point k of loop l is vertex input_vertices[(points of loops before l) + k].
+    std::pmr::vector<int32_t> domain_corner(nv, -1, memory);
+    {
+        std::pmr::vector<int32_t> loop_start(domain.loops.size() + 1, 0, memory);
+        for (std::size_t l = 0; l < domain.loops.size(); ++l)
+            loop_start[l + 1] = loop_start[l] + int32_t(domain.loops[l].points.size());
+        for (std::size_t c = 0; c < domain.corners.size(); ++c) {
+            const Corner& k = domain.corners[c];
+            int32_t v = m.input_vertices[std::size_t(loop_start[std::size_t(k.loop)] + k.vertex)];
+            domain_corner[std::size_t(v)] = int32_t(c);
+        }
+    }
+
+    // Euler characteristic of the surface cut along loops and features: a vertex counts once
+    // per fan, a feature edge twice (once per side).
+    int64_t cut_vertices = 0;
+    std::pmr::vector<Fan> fans(memory);
+    for (std::size_t v = 0; v < nv; ++v) {
+        const bool has_triangles = f.edges.vertex_triangle_start[v + 1] > f.edges.vertex_triangle_start[v];
+        if (!(m.vertex_flags[v] & (kVertexLoop | kVertexFeature))) {
+            cut_vertices += has_triangles;
+            continue;
+        }
+        fans.clear();
+        for_each_fan(m, f, int32_t(v), [&](const Fan& fan) { fans.push_back(fan); });
+        if (fans.empty())
+            throw Failure(Status::internal, {}, "field: a loop or feature vertex has no cut edge");
+        cut_vertices += int64_t(fans.size());
+
+        // One cross per vertex: Eq. 10 on its widest fan (the only one on a loop), bisector
+        // aligned for even n_c, offset by pi/4 for odd.
+        std::size_t widest = 0;
+        for (std::size_t i = 1; i < fans.size(); ++i)
+            if (fans[i].angle > fans[widest].angle) widest = i;
+        const Fan& w = fans[widest];
+        const int32_t corner = domain_corner[v];
+        // On a loop alone the Domain has decided (validate_domain: Eq. 10 on the exact input
+        // angle, 2 where it is no corner); rounding the fan's angle again could disagree at a
+        // tie such as 135 degrees.
+        const bool loop_only = fans.size() == 1 && !(m.vertex_flags[v] & kVertexFeature);
+        int32_t n = corner >= 0 && fans.size() == 1 ? domain.corners[std::size_t(corner)].n
+                    : loop_only                     ? 2
+                                                    : int32_t(std::lround(w.angle / kQuarterTurn));
+        double c = w.start + 0.5 * w.angle + (n % 2 ? kPi / 4 : 0.0);
+        f.theta[v] = canonical_cross(c);
+        f.fixed[v] = 1;
+
+        for (const Fan& fan : fans) {
+            FieldCorner fc;
+            fc.vertex = int32_t(v);
+            fc.angle = fan.angle;
+            fc.start = fan.start;
+            fc.n = quarter_turns(m, f, int32_t(v), fan);
+            fc.domain_corner = corner;
+            if (fc.n != 2 || corner >= 0) f.corners.push_back(fc);
+        }
+    }
+
+    int64_t cut_edges = 0;
+    for (int32_t tag : f.edges.edge_tags) cut_edges += 1 + tag_is_feature(tag);
+    f.euler_characteristic = int32_t(cut_vertices - cut_edges + m.triangle_count());
+}
+
+}  // namespace crossblock
