@@ -46,6 +46,7 @@ private:
 constexpr int kGrid = 4;          // holes per side
 constexpr double kSide = 4;       // the square [0, 4]^2
 constexpr double kRadius = 0.25;  // each hole, centred in its unit cell
+constexpr int kRepeats = 3;       // field runs a mesh, the fastest reported
 
 // The domain's text at target size h: circles with enough points for h.
 std::string domain_text(double h) {
@@ -91,25 +92,32 @@ Run run(double h) {
         r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
         r.triangles = mesh.triangle_count();
         r.vertices = mesh.vertex_count();
-        const std::size_t before = counting.live;
-        counting.reset_peak();
-        auto t2 = std::chrono::steady_clock::now();
-        crossblock::CrossField field =
-            crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
-        auto t3 = std::chrono::steady_clock::now();
-        r.field_s = std::chrono::duration<double>(t3 - t2).count();
-        r.field_peak = counting.peak - before;
-        r.propagate_ms = field.propagate_ms;
-        r.smooth_ms = field.smooth_ms;
-        r.smooth_updates = field.smooth_updates;
-        r.iterations = field.smooth_iterations_run;
-        r.singularities = int32_t(field.singularities.size());
-        r.plus = field.singularity_count(1);
-        r.minus = field.singularity_count(-1);
-        r.cancelled = field.cancelled_pairs;
-        r.corners = int32_t(field.corners.size());
-        r.euler = field.euler_characteristic;
-        r.poincare_hopf = field.poincare_hopf_ok;
+        // The field is computed kRepeats times on the same mesh and the fastest run's times
+        // kept: this machine's speed drifts by a third from one minute to the next.
+        for (int repeat = 0; repeat < kRepeats; ++repeat) {
+            const std::size_t before = counting.live;
+            counting.reset_peak();
+            auto t2 = std::chrono::steady_clock::now();
+            crossblock::CrossField field =
+                crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
+            auto t3 = std::chrono::steady_clock::now();
+            const double field_s = std::chrono::duration<double>(t3 - t2).count();
+            if (repeat == 0 || field_s < r.field_s) r.field_s = field_s;
+            if (repeat == 0 || field.propagate_ms + field.smooth_ms < r.propagate_ms + r.smooth_ms) {
+                r.propagate_ms = field.propagate_ms;
+                r.smooth_ms = field.smooth_ms;
+            }
+            r.field_peak = counting.peak - before;
+            r.smooth_updates = field.smooth_updates;
+            r.iterations = field.smooth_iterations_run;
+            r.singularities = int32_t(field.singularities.size());
+            r.plus = field.singularity_count(1);
+            r.minus = field.singularity_count(-1);
+            r.cancelled = field.cancelled_pairs;
+            r.corners = int32_t(field.corners.size());
+            r.euler = field.euler_characteristic;
+            r.poincare_hopf = field.poincare_hopf_ok;
+        }
         r.ok = true;
     } catch (const crossblock::Failure& f) {
         r.error = f.message();
@@ -140,8 +148,8 @@ int main(int argc, char** argv) {
     }
     const double ratio = probe.triangles / 2e4;
     std::printf("field bench: [0,4]^2 with a 4 x 4 grid of circular holes (r = 0.25), uniform size, default options "
-                "(w1 = w2 = 50, 3 smoothing iterations);\n  expected: 64 singularities of k = +1 (chi = -15, four n = 1 corners); "
-                "target: propagation + smoothing <= 1 s at 1M triangles\n");
+                "(w1 = w2 = 50, 3 smoothing iterations), field times the fastest of %d runs;\n  expected: 64 singularities of k = +1 (chi = -15, four n = 1 corners); "
+                "target: propagation + smoothing <= 1 s at 1M triangles\n", kRepeats);
     std::printf("%10s %9s %8s %9s %9s %9s %9s %11s %5s %6s %5s %5s %4s %7s %11s %7s\n", "triangles", "vertices", "tri_s",
                 "prop_ms", "smooth_ms", "field_ms", "sum_ms", "updates", "iter", "sing", "k=+1", "k=-1", "PH",
                 "B/tri", "ms/NlogN x", "prop x");

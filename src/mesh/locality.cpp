@@ -37,6 +37,7 @@ struct MortonGrid {
 template <class T>
 void gather(std::pmr::vector<T>& a, std::size_t width, std::size_t first, const int32_t* order, std::size_t n,
             std::pmr::vector<uint64_t>& scratch) {
+    if (n == 0) return;  // and no memcpy from a vector that may have no storage
     const std::size_t record = sizeof(T) * width;
     scratch.resize((n * record + sizeof(uint64_t) - 1) / sizeof(uint64_t));
     unsigned char* out = reinterpret_cast<unsigned char*>(scratch.data());
