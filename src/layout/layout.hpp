@@ -1,0 +1,65 @@
+// The layout stage's data: nodes, arcs and four-sided blocks of the multiblock decomposition (paper §5, §7, design §1).
+#pragma once
+#include <cstdint>
+#include <memory_resource>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "layout/separatrices.hpp"
+
+namespace crossblock {
+
+enum class NodeKind : uint8_t {
+    singularity,  // a singular point; ref: CrossField::singularities index
+    corner,       // a field corner (a boundary vertex where the cross turns); ref: CrossField::corners index
+    landing,      // where a separatrix ends on a loop or feature; ref: Separatrices::lines index
+    t_junction,   // where a separatrix ends on another; ref: Separatrices::lines index of the one that stopped
+};
+
+struct LayoutNode {
+    Vec2 at;
+    NodeKind kind = NodeKind::singularity;
+    int32_t ref = -1;
+};
+
+enum class ArcKind : uint8_t {
+    boundary,  // a piece of loop ref, the domain on its left
+    feature,   // a piece of feature ref
+    interior,  // a piece of separatrix ref
+};
+
+// A polyline between two nodes, points[first .. first + count) of the Layout, from node `from`
+// to node `to`; no node lies inside it.
+struct LayoutArc {
+    int32_t from = -1, to = -1;
+    ArcKind kind = ArcKind::interior;
+    int32_t ref = -1;
+    int32_t first = 0, count = 0;
+};
+
+// A block: a face of the arc graph that is a topological quad. Its boundary, counter-clockwise,
+// is block_arcs[first .. first + count): each entry 2 * arc + (1 if the arc is run from `to`
+// to `from`). corners[s] is the node where side s begins; side s runs through the entries
+// [side_start[s], side_start[s + 1]) (offsets from first; side_start[4] == count). A node
+// inside a side (a T-junction, a landing point) is a side vertex, not a corner.
+struct LayoutBlock {
+    int32_t first = 0, count = 0;
+    int32_t corners[4] = {-1, -1, -1, -1};
+    int32_t side_start[5] = {0, 0, 0, 0, 0};
+    double area = 0;
+};
+
+struct Layout {
+    explicit Layout(std::pmr::memory_resource* m)
+        : separatrices(m), nodes(m), arcs(m), points(m), blocks(m), block_arcs(m) {}
+    Separatrices separatrices;
+    std::pmr::vector<LayoutNode> nodes;
+    std::pmr::vector<LayoutArc> arcs;
+    std::pmr::vector<Vec2> points;
+    std::pmr::vector<LayoutBlock> blocks;
+    std::pmr::vector<int32_t> block_arcs;
+    int32_t merged_arcs = 0;   // interior arcs removed by super-block merging (§7, issue 1)
+    bool blocks_valid = false; // every block four-cornered and simply connected, areas summing to the domain's
+};
+
+}  // namespace crossblock

@@ -1,0 +1,69 @@
+// Separatrices of a cross-field traced over its triangulation: stars at singularities, corner directions, simultaneous fronts that stop on boundaries, singularities and each other (paper §5.1, §7).
+#pragma once
+#include <cstdint>
+#include <memory_resource>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "field/cross_field.hpp"
+#include "mesh/trimesh.hpp"
+
+namespace crossblock {
+
+// Where a separatrix leaves from.
+enum class SeparatrixSource : uint8_t {
+    singularity,  // CrossField::singularities[source]: one of its k + 4 star directions (Eq. 22)
+    corner,       // CrossField::corners[source]: one of its n_c - 1 directions into the fan
+};
+
+// Why a separatrix stopped.
+enum class SeparatrixEnd : uint8_t {
+    boundary,     // on a loop or feature edge: MeshEdges edge end_ref, at end_param along it
+                  // (0 at its first vertex, 1 at its second); exactly at a mesh vertex the
+                  // param is 0 or 1
+    singularity,  // captured by CrossField::singularities[end_ref]: the last point is its centre
+    joined,       // met separatrix end_ref head-on, front to front: the two are one arc, and
+                  // the last point of each is the same point (where the paths cross, or, when
+                  // a step passes within capture radius x 2 of the other's tip, the midpoint
+                  // of that tip and the step's nearest point to it)
+    t_junction,   // ran into separatrix end_ref at its segment end_segment (points
+                  // [end_segment], [end_segment + 1]), end_param along it: partial contiguity
+    length_limit, // longer than SeparatrixOptions::max_length: a spiral, cut (counted)
+};
+
+struct Separatrix {
+    explicit Separatrix(std::pmr::memory_resource* m) : points(m) {}
+    SeparatrixSource source = SeparatrixSource::singularity;
+    int32_t source_index = -1;
+    double direction = 0;           // of the first step, radians
+    SeparatrixEnd end = SeparatrixEnd::boundary;
+    int32_t end_ref = -1;
+    int32_t end_segment = -1;
+    double end_param = 0;
+    std::pmr::vector<Vec2> points;  // from the start (the singular point or the corner vertex) to the end
+    double length = 0;
+};
+
+struct SeparatrixOptions {
+    double step = 0.25;          // integration step, times the local mean edge length
+    double capture = 0.5;        // capture radius of a singularity, times its triangle's mean edge length
+    double max_length = 8;       // times the perimeter of the domain's bounding box
+};
+
+struct Separatrices {
+    explicit Separatrices(std::pmr::memory_resource* m) : lines(m) {}
+    std::pmr::vector<Separatrix> lines;  // in start order: singularities by index and star
+                                         // direction, then corners by index and direction
+    int32_t spirals_cut = 0;             // lines that ended at length_limit
+    int32_t t_junctions = 0;
+};
+
+// Traces every separatrix of the field (the stage's data in field/cross_field.hpp). All fronts
+// advance together in arc length, one step at a time, the shortest front first (ties by index),
+// so which one stops at a meeting depends on the geometry, not on the order of emission.
+// Deterministic; every container lives on memory. Throws Failure(Status::internal) if a
+// trace leaves the mesh, std::bad_alloc when memory runs out.
+Separatrices trace_separatrices(const TriMesh& mesh, const CrossField& field, const SeparatrixOptions& options,
+                                std::pmr::memory_resource* memory);
+
+}  // namespace crossblock

@@ -1,0 +1,125 @@
+// Super-block merging (paper §7, design §1): greedy removal of interior arcs between blocks whose union is a block, then the layout packed again.
+#include "layout/super_blocks.hpp"
+
+#include "layout/faces.hpp"
+
+namespace crossblock {
+
+namespace {
+
+// Removes node n if it is a landing or a T-junction left between two arcs of one loop or one
+// separatrix: they become one arc.
+void dissolve(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::vector<uint8_t>& node_alive, int32_t n) {
+    const LayoutNode node = layout.nodes[std::size_t(n)];
+    if (node.kind != NodeKind::landing && node.kind != NodeKind::t_junction) return;
+    int32_t incident[3] = {-1, -1, -1};
+    int32_t degree = 0;
+    for (int32_t a = 0; a < int32_t(layout.arcs.size()) && degree < 3; ++a) {
+        if (!arc_alive[std::size_t(a)]) continue;
+        const LayoutArc& arc = layout.arcs[std::size_t(a)];
+        if (arc.from == n) incident[degree++] = a;
+        if (arc.to == n && degree < 3) incident[degree++] = a;
+    }
+    if (degree != 2 || incident[0] == incident[1]) return;
+    int32_t first = incident[0], second = incident[1];
+    if (layout.arcs[std::size_t(first)].to != n) std::swap(first, second);
+    const LayoutArc a = layout.arcs[std::size_t(first)], b = layout.arcs[std::size_t(second)];
+    if (a.kind != b.kind || a.ref != b.ref) return;
+    const bool a_reversed = a.to != n, b_reversed = b.from != n;
+    // A loop's arcs keep the domain on their left: never turn one round.
+    if (a.kind == ArcKind::boundary && (a_reversed || b_reversed)) return;
+    LayoutArc joined;
+    joined.from = a_reversed ? a.to : a.from;
+    joined.to = b_reversed ? b.from : b.to;
+    joined.kind = a.kind;
+    joined.ref = a.ref;
+    joined.first = int32_t(layout.points.size());
+    for (int32_t i = 0; i < a.count; ++i)
+        layout.points.push_back(layout.points[std::size_t(a.first + (a_reversed ? a.count - 1 - i : i))]);
+    for (int32_t i = 1; i < b.count; ++i)
+        layout.points.push_back(layout.points[std::size_t(b.first + (b_reversed ? b.count - 1 - i : i))]);
+    joined.count = a.count + b.count - 1;
+    layout.arcs.push_back(joined);
+    arc_alive.push_back(1);
+    arc_alive[std::size_t(first)] = 0;
+    arc_alive[std::size_t(second)] = 0;
+    node_alive[std::size_t(n)] = 0;
+}
+
+}  // namespace
+
+int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::vector<uint8_t>& node_alive,
+                           std::pmr::memory_resource* memory) {
+    int32_t merged = 0;
+    FaceSet faces = build_faces(layout, arc_alive, memory);
+    std::pmr::vector<int32_t> union_cycle(memory);
+    std::pmr::vector<int32_t> node_stamp(layout.nodes.size(), -1, memory);
+    std::pmr::vector<int32_t> arc_stamp(memory);
+    int32_t stamp = 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int32_t a = 0; a < int32_t(layout.arcs.size()); ++a) {
+            if (!arc_alive[std::size_t(a)] || layout.arcs[std::size_t(a)].kind != ArcKind::interior) continue;
+            const int32_t fa = faces.face_of[2 * std::size_t(a)], fb = faces.face_of[2 * std::size_t(a) + 1];
+            if (fa == fb || !faces.valid_block(fa) || !faces.valid_block(fb)) continue;
+            // The union's boundary: fa after the arc, then fb after its twin.
+            union_cycle.clear();
+            for (int32_t f : {fa, fb}) {
+                const int32_t m = faces.size(f);
+                int32_t at = 0;
+                while (half_edge_arc(faces.at(f, at)) != a) ++at;
+                for (int32_t i = 1; i < m; ++i) union_cycle.push_back(faces.at(f, (at + i) % m));
+            }
+            ++stamp;
+            arc_stamp.resize(layout.arcs.size(), -1);
+            bool simple = !union_cycle.empty();
+            for (int32_t h : union_cycle) {
+                int32_t& ns = node_stamp[std::size_t(half_edge_origin(layout, h))];
+                int32_t& as = arc_stamp[std::size_t(half_edge_arc(h))];
+                if (ns == stamp || as == stamp) simple = false;
+                ns = stamp;
+                as = stamp;
+            }
+            if (!simple) continue;
+            int32_t corners = 0, bad = 0;
+            count_turns(layout, union_cycle.data(), int32_t(union_cycle.size()), corners, bad);
+            if (corners != 4 || bad != 0) continue;
+            arc_alive[std::size_t(a)] = 0;
+            ++merged;
+            const int32_t from = layout.arcs[std::size_t(a)].from, to = layout.arcs[std::size_t(a)].to;
+            dissolve(layout, arc_alive, node_alive, from);
+            if (to != from) dissolve(layout, arc_alive, node_alive, to);
+            faces = build_faces(layout, arc_alive, memory);
+            changed = true;
+        }
+    }
+    return merged;
+}
+
+void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
+                    const std::pmr::vector<uint8_t>& node_alive, std::pmr::memory_resource* memory) {
+    std::pmr::vector<int32_t> renumber(layout.nodes.size(), -1, memory);
+    std::pmr::vector<LayoutNode> nodes(memory);
+    for (std::size_t n = 0; n < layout.nodes.size(); ++n) {
+        if (!node_alive[n]) continue;
+        renumber[n] = int32_t(nodes.size());
+        nodes.push_back(layout.nodes[n]);
+    }
+    std::pmr::vector<LayoutArc> arcs(memory);
+    std::pmr::vector<Vec2> points(memory);
+    for (std::size_t a = 0; a < layout.arcs.size(); ++a) {
+        if (!arc_alive[a]) continue;
+        LayoutArc arc = layout.arcs[a];
+        const int32_t first = int32_t(points.size());
+        for (int32_t i = 0; i < arc.count; ++i) points.push_back(layout.points[std::size_t(arc.first + i)]);
+        arc.first = first;
+        arc.from = renumber[std::size_t(arc.from)];
+        arc.to = renumber[std::size_t(arc.to)];
+        arcs.push_back(arc);
+    }
+    layout.nodes.swap(nodes);
+    layout.arcs.swap(arcs);
+    layout.points.swap(points);
+}
+
+}  // namespace crossblock
