@@ -17,31 +17,11 @@
 #include "geometry/metric.hpp"
 #include "geometry/parse.hpp"
 #include "mesh/triangulate.hpp"
+#include "../tests/counting_resource.hpp"
 
 namespace {
 
-// Counts what passes through to the heap: the peak of live bytes is the memory a run needs.
-class CountingResource final : public std::pmr::memory_resource {
-public:
-    std::size_t live = 0, peak = 0, calls = 0;
-    void reset_peak() { peak = live; }
-
-private:
-    void* do_allocate(std::size_t bytes, std::size_t align) override {
-        void* p = std::pmr::new_delete_resource()->allocate(bytes, align);
-        live += bytes;
-        ++calls;
-        if (live > peak) peak = live;
-        return p;
-    }
-    void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
-        std::pmr::new_delete_resource()->deallocate(p, bytes, align);
-        live -= bytes;
-    }
-    bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override {
-        return this == &other;
-    }
-};
+using cbtest::CountingResource;
 
 constexpr int kGrid = 4;          // holes per side
 constexpr double kSide = 4;       // the square [0, 4]^2

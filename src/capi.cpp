@@ -8,6 +8,7 @@
 #include <new>
 
 #include "core/arena.hpp"
+#include "core/constants.hpp"
 #include "core/failure.hpp"
 #include "core/version.hpp"
 #include "field/cross_field.hpp"
@@ -498,7 +499,7 @@ cb_status cb_geometry_corner(const cb_geometry* g, int32_t corner, int32_t* loop
     const Corner& c = d->corners[std::size_t(corner)];
     if (loop) *loop = c.loop;
     if (vertex) *vertex = c.vertex;
-    if (angle_deg) *angle_deg = c.angle * 180 / 3.14159265358979323846;
+    if (angle_deg) *angle_deg = c.angle * 180 / kPi;
     if (n_c) *n_c = c.n;
     return CB_OK;
 }
@@ -791,7 +792,7 @@ cb_status cb_result_field_corner(const cb_result* r, int32_t i, int32_t* vertex,
     clear_error(r->ctx);
     const FieldCorner& c = f->corners[std::size_t(i)];
     if (vertex) *vertex = c.vertex;
-    if (angle_deg) *angle_deg = c.angle * 180 / 3.14159265358979323846;
+    if (angle_deg) *angle_deg = c.angle * 180 / kPi;
     if (n_c) *n_c = c.n;
     return CB_OK;
 }

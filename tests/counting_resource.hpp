@@ -1,4 +1,4 @@
-// Test helper: a memory resource that counts what a run takes, and a guard that makes the default resource refuse everything meanwhile.
+// Test and bench helper: a memory resource that counts what a run takes, and a guard that makes the default resource refuse everything meanwhile.
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -10,6 +10,7 @@ namespace cbtest {
 class CountingResource final : public std::pmr::memory_resource {
 public:
     std::size_t calls = 0, live = 0, peak = 0;
+    void reset_peak() { peak = live; }  // measure one stage on top of what it was given
 
 private:
     void* do_allocate(std::size_t bytes, std::size_t align) override {

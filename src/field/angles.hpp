@@ -2,9 +2,10 @@
 #pragma once
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace crossblock {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kQuarterTurn = kPi / 2;  // a cross looks the same after a quarter turn
 
 // x reduced into (-pi/4, pi/4]: the smallest rotation taking one cross onto another (§4.8).

@@ -9,11 +9,6 @@ namespace crossblock {
 
 namespace {
 
-int32_t corner_of(const TriMesh& m, int32_t t, int32_t v) {
-    const int32_t* tri = &m.triangles[std::size_t(3 * t)];
-    return tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-}
-
 // The angle at v of triangle t, between its edges to a and b.
 double angle_at(Vec2 v, Vec2 a, Vec2 b) {
     Vec2 p = a - v, q = b - v;

@@ -8,7 +8,8 @@
 
 namespace crossblock {
 
-// What the metric asks of the cross-field (§4.1), sampled on the mesh.
+// What the metric asks of the cross-field (§4.1), sampled on the mesh. A uniform metric asks
+// nothing: the arrays stay empty and both flags false, so readers test the flags first.
 struct FieldTargets {
     explicit FieldTargets(std::pmr::memory_resource* m) : direction(m), direction_weight(m), gradient(m) {}
     std::pmr::vector<double> direction;         // per vertex: theta-bar, the direction of h1

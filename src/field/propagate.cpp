@@ -40,11 +40,6 @@ double triangle_update(Vec2 x1, double d1, Vec2 x2, double d2, Vec2 x3) {
     return d3;
 }
 
-int32_t corner_of(const TriMesh& m, int32_t t, int32_t v) {
-    const int32_t* tri = &m.triangles[std::size_t(3 * t)];
-    return tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-}
-
 class Propagation {
 public:
     Propagation(const TriMesh& m, const FieldTargets& targets, const FieldOptions& options, CrossField& f,

@@ -4,16 +4,11 @@
 #include "field/angles.hpp"
 #include "field/field_steps.hpp"
 #include "field/golden_section.hpp"
+#include "mesh/quality.hpp"
 
 namespace crossblock {
 
 namespace {
-
-double triangle_area(const TriMesh& m, int32_t t) {
-    const int32_t* tri = &m.triangles[std::size_t(3 * t)];
-    Vec2 a = m.vertices[std::size_t(tri[0])], b = m.vertices[std::size_t(tri[1])], c = m.vertices[std::size_t(tri[2])];
-    return 0.5 * cross(b - a, c - a);
-}
 
 // Eq. 18 at one node: sum_j w_j xi(theta, theta_j) = (W - A cos 4 theta - B sin 4 theta) / 2
 // once the neighbours' terms are gathered into W, A and B; written as (W - R cos(4 theta - p)) / 2

@@ -9,11 +9,11 @@ namespace crossblock {
 
 FieldTargets compute_targets(const TriMesh& mesh, const Metric& metric, std::pmr::memory_resource* memory) {
     FieldTargets t(memory);
+    if (metric.uniform()) return t;  // no grading, no anisotropy: nothing to aim for, nothing stored
     const std::size_t nv = mesh.vertices.size(), nt = std::size_t(mesh.triangle_count());
     t.direction.assign(nv, 0.0);
     t.direction_weight.assign(nv, 0.0);
     t.gradient.assign(nt, Vec2{});
-    if (metric.uniform()) return t;  // no grading, no anisotropy: nothing to aim for
 
     // phi-bar = -ln h-bar (Eq. 2), h-bar from the mean of M's eigenvalues 1/h1^2 and 1/h2^2
     // (§4.1: "the averages of the eigen-values are used").

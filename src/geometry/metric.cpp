@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
+
 namespace crossblock {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Metric::Metric(const Domain& domain, double size_override)

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "core/constants.hpp"
 #include "geometry/diagnostic.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/line_reader.hpp"
@@ -13,7 +14,6 @@ namespace crossblock {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A circle keeps its centre until the whole file is read, since the number of its
 // points follows the target size, which may be given later or come from the bounding box.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "core/predicates.hpp"
 #include "geometry/diagnostic.hpp"
 #include "geometry/limits.hpp"
@@ -11,7 +12,6 @@ namespace crossblock {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Products of coordinates must not overflow, or the exact tests lose their meaning (crossblock.h).
 constexpr double kMaxCoordinate = 1e150;
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
+
 namespace crossblock {
 
 namespace {
@@ -90,7 +92,7 @@ void draw_corners(std::pmr::string& out, const Frame& f, const Domain& d) {
         std::snprintf(buffer, sizeof buffer,
                       "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" fill=\"%s\"><title>corner n_c=%d, "
                       "%.1f deg%s</title></circle>\n",
-                      f.x(p), f.y(p), corner_colour(c.n), int(c.n), c.angle * 180 / 3.14159265358979323846,
+                      f.x(p), f.y(p), corner_colour(c.n), int(c.n), c.angle * 180 / kPi,
                       c.added ? " (added to a smooth hole)" : "");
         out += buffer;
     }
@@ -181,7 +183,7 @@ void draw_field_corners(std::pmr::string& out, const Frame& f, const TriMesh& m,
                       "<rect x=\"%.2f\" y=\"%.2f\" width=\"8\" height=\"8\" fill=\"%s\"><title>corner "
                       "n_c=%d, %.1f deg, vertex %d</title></rect>\n",
                       f.x(p) - 4, f.y(p) - 4, corner_colour(c.n), int(c.n),
-                      c.angle * 180 / 3.14159265358979323846, int(c.vertex));
+                      c.angle * 180 / kPi, int(c.vertex));
         out += buffer;
     }
 }

@@ -4,11 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace crossblock {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Vec2 arc_point(const Layout& layout, int32_t arc, int32_t i) {
     return layout.points[std::size_t(layout.arcs[std::size_t(arc)].first + i)];

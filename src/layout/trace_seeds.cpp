@@ -26,8 +26,7 @@ int32_t wedge_triangle(const TriMesh& mesh, const CrossField& field, int32_t v, 
     double chosen_score = -HUGE_VAL;
     for (int32_t k = edges.vertex_triangle_start[std::size_t(v)]; k < edges.vertex_triangle_start[std::size_t(v) + 1]; ++k) {
         const int32_t t = edges.vertex_triangles[std::size_t(k)];
-        int32_t j = 0;
-        while (j < 3 && mesh.triangles[3 * std::size_t(t) + std::size_t(j)] != v) ++j;
+        const int32_t j = corner_of(mesh, t, v);
         const Vec2 a = pv(mesh, mesh.triangles[3 * std::size_t(t) + std::size_t((j + 1) % 3)]) - pw;
         const Vec2 b = pv(mesh, mesh.triangles[3 * std::size_t(t) + std::size_t((j + 2) % 3)]) - pw;
         const double score = std::min(cross(a, d) / std::sqrt(dot(a, a)), cross(d, b) / std::sqrt(dot(b, b)));

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
+
 namespace crossblock {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double length(Vec2 a) { return std::hypot(a.x, a.y); }
 

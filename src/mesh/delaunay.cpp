@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/failure.hpp"
-#include "mesh/hilbert.hpp"
+#include "mesh/space_filling.hpp"
 #include "mesh/work_mesh.hpp"
 
 namespace crossblock {
@@ -61,7 +61,7 @@ void triangulate_points(WorkMesh& m) {
     // cavities small; the curve keeps the walks short.
     Vector<Keyed> order(m.memory);
     order.resize(std::size_t(n));
-    const HilbertGrid grid(x0, y0, x1, y1);
+    const CurveGrid grid(x0, y0, x1, y1);
     constexpr uint32_t kRounds = 24;
     for (int32_t v = 0; v < n; ++v) {
         uint64_t r = scramble(uint64_t(v)) | (1ull << (kRounds - 1));
@@ -71,7 +71,7 @@ void triangulate_points(WorkMesh& m) {
             ++zeros;
         }
         uint64_t round = kRounds - 1 - zeros;  // zeros == 0 (half of them): the last round
-        order[std::size_t(v)] = {(round << 32) | grid.index(m.at(v)), v};
+        order[std::size_t(v)] = {(round << 32) | grid.hilbert(m.at(v)), v};
     }
     std::sort(order.begin(), order.end(), [](const Keyed& p, const Keyed& q) {
         return p.key != q.key ? p.key < q.key : p.vertex < q.vertex;

@@ -6,31 +6,11 @@
 #include <cstring>
 #include <vector>
 
+#include "mesh/space_filling.hpp"
+
 namespace crossblock {
 
 namespace {
-
-// The bits of x spread to the even positions.
-uint64_t spread_bits(uint32_t x) {
-    uint64_t v = x;
-    v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
-    v = (v | (v << 8)) & 0x00FF00FF00FF00FFull;
-    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0Full;
-    v = (v | (v << 2)) & 0x3333333333333333ull;
-    v = (v | (v << 1)) & 0x5555555555555555ull;
-    return v;
-}
-
-// Index along a Morton (Z-order) curve over a 2^16 x 2^16 grid of the bounding box: a few
-// instructions, and as good as a Hilbert curve for keeping neighbours in nearby cache lines.
-struct MortonGrid {
-    double x0, y0, sx, sy;
-    uint32_t index(Vec2 p) const {
-        uint32_t hx = uint32_t(std::min(65535.0, std::max(0.0, (p.x - x0) * sx)));
-        uint32_t hy = uint32_t(std::min(65535.0, std::max(0.0, (p.y - y0) * sy)));
-        return uint32_t(spread_bits(hx) | (spread_bits(hy) << 1));
-    }
-};
 
 // Puts the record whose old index is order[k] at position first + k, `width` values a record:
 // gathered into scratch (reads scattered, writes in order, so the loads overlap) and copied back.
@@ -58,7 +38,7 @@ void order_for_locality(TriMesh& m, int32_t first_free, std::pmr::memory_resourc
         x1 = std::max(x1, p.x);
         y1 = std::max(y1, p.y);
     }
-    const MortonGrid grid{x0, y0, x1 > x0 ? 65535.0 / (x1 - x0) : 0, y1 > y0 ? 65535.0 / (y1 - y0) : 0};
+    const CurveGrid grid(x0, y0, x1, y1);
     std::pmr::vector<uint64_t> scratch(memory);
     std::pmr::vector<int32_t> order(memory), new_of_old(memory);
 
@@ -66,7 +46,7 @@ void order_for_locality(TriMesh& m, int32_t first_free, std::pmr::memory_resourc
     {
         std::pmr::vector<uint64_t> keys(std::size_t(nv - first_free), 0, memory);
         for (int32_t v = first_free; v < nv; ++v)
-            keys[std::size_t(v - first_free)] = (uint64_t(grid.index(m.vertices[std::size_t(v)])) << 32) | uint32_t(v);
+            keys[std::size_t(v - first_free)] = (uint64_t(grid.morton(m.vertices[std::size_t(v)])) << 32) | uint32_t(v);
         std::sort(keys.begin(), keys.end());
         order.resize(keys.size());
         for (std::size_t k = 0; k < keys.size(); ++k) order[k] = int32_t(uint32_t(keys[k]));

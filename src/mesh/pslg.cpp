@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "mesh/work_mesh.hpp"
 
 namespace crossblock {
@@ -9,7 +10,6 @@ namespace tri {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

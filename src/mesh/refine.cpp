@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "core/failure.hpp"
 #include "core/predicates.hpp"
 #include "mesh/work_mesh.hpp"
@@ -12,7 +13,6 @@ namespace tri {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A triangle is too big when its circumradius exceeds kSizeRatio * h, and a segment piece when
 // it is longer than kSegmentRatio * h. Refinement stops with circumradii between about half and

@@ -60,4 +60,10 @@ struct TriMesh {
     int32_t triangle_count() const { return int32_t(triangles.size() / 3); }
 };
 
+// The corner (0, 1 or 2) of triangle t at vertex v, which must be one of its vertices.
+inline int32_t corner_of(const TriMesh& m, int32_t t, int32_t v) {
+    const int32_t* tri = &m.triangles[std::size_t(3 * t)];
+    return tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+}
+
 }  // namespace crossblock
