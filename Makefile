@@ -151,13 +151,14 @@ bench: $(BENCH)
 DEMO_INPUT := examples/geometries/naca0012.cbg
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
-	$(CLI) --until field --svg --msh --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
+	$(CLI) --until layout --svg --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
 	@echo
-	@echo "demo: $(DEMO_INPUT) validated, triangulated and given its cross-field (the stages after field are not implemented yet)"
-	@echo "  picture: $(BUILD)/demo/naca0012.svg (the crosses, singularities and corners)"
-	@echo "  meshes:  $(BUILD)/demo/naca0012.msh (Gmsh 4.1, the triangles), $(BUILD)/demo/naca0012.vtk (legacy VTK, with the field)"
+	@echo "demo: $(DEMO_INPUT) validated, triangulated, given its cross-field and cut into blocks (the stages after layout are not implemented yet)"
+	@echo "  picture: $(BUILD)/demo/naca0012.svg (the blocks, the separatrices between them, singularities and corners)"
+	@echo "  layout:  $(BUILD)/demo/naca0012.vtk (legacy VTK: a poly-line per arc, a vertex per node)"
 	@echo "  report:  $(BUILD)/demo/naca0012.json"
 	@echo "  field:   singularities $$(grep -o '"negative": [0-9]*, "positive": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"poincare_hopf_ok": [a-z]*' $(BUILD)/demo/naca0012.json)"
+	@echo "  layout:  $$(grep -o '"blocks": [0-9]*, "t_junctions": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"blocks_valid": [a-z]*' $(BUILD)/demo/naca0012.json)"
 
 # --- fuzzing (clang, libFuzzer) -------------------------------------------------------------
 

@@ -18,31 +18,13 @@
 #include "geometry/parse.hpp"
 #include "mesh/triangulate.hpp"
 #include "../tests/counting_resource.hpp"
+#include "holes_domain.hpp"
 
 namespace {
 
 using cbtest::CountingResource;
 
-constexpr int kGrid = 4;          // holes per side
-constexpr double kSide = 4;       // the square [0, 4]^2
-constexpr double kRadius = 0.25;  // each hole, centred in its unit cell
 constexpr int kRepeats = 3;       // field runs a mesh, the fastest reported
-
-// The domain's text at target size h: circles with enough points for h.
-std::string domain_text(double h) {
-    std::string text = "crossblock 1\n";
-    char line[160];
-    std::snprintf(line, sizeof line, "size %.17g\nrect 0 0 %g %g\n", h, kSide, kSide);
-    text += line;
-    const int points = std::max(32, int(std::ceil(2 * 3.14159265358979323846 * kRadius / h)));
-    for (int i = 0; i < kGrid; ++i)
-        for (int j = 0; j < kGrid; ++j) {
-            std::snprintf(line, sizeof line, "circle %g %g %g %d\n", (kSide / kGrid) * (i + 0.5),
-                          (kSide / kGrid) * (j + 0.5), kRadius, points);
-            text += line;
-        }
-    return text;
-}
 
 struct Run {
     bool ok = false;
@@ -60,7 +42,7 @@ Run run(double h) {
     std::pmr::monotonic_buffer_resource domain_memory;
     crossblock::Domain domain(&domain_memory);
     domain.name = "square with 16 holes";
-    const std::string text = domain_text(h);
+    const std::string text = bench::holes_domain_text(h);
     try {
         crossblock::parse_cbg(domain, text.data(), text.size());
         crossblock::validate_domain(domain);
@@ -119,7 +101,7 @@ int main(int argc, char** argv) {
     // Triangles per area / (sqrt(3)/4 h^2), measured once on a small mesh, turns a wanted count
     // into a size.
     const double kEquilateral = 0.4330127018922193;
-    const double area = kSide * kSide - kGrid * kGrid * 3.14159265358979323846 * kRadius * kRadius;
+    const double area = bench::holes_domain_area();
     const double probe_h = std::sqrt(area / (kEquilateral * 2e4));
     Run probe = run(probe_h);
     if (!probe.ok) {

@@ -195,7 +195,7 @@ void check_corners(const Snapshot& s) {
             double angle = interior_angle_deg(s.loop_xy[l], v);
             double q = angle / 90;
             bool clear_n = std::fabs(q - std::floor(q) - 0.5) > 1e-6;
-            long n = std::lround(q);
+            long n = std::max(1L, std::lround(q));  // at least a quarter: no cusp
             int32_t c = corner_at[l][v];
             if (c < 0) {
                 CHECKF(!clear_n || n == 2,
@@ -242,9 +242,10 @@ Snapshot snapshot(const cb_geometry* g) {
         CHECKF(c.vertex >= 0 && size_t(c.vertex) < s.loop_xy[size_t(c.loop)].size() / 2,
                "corner %d at vertex %d", int(i), int(c.vertex));
         CHECKF(c.angle_deg >= 0 && c.angle_deg <= 360, "corner angle %.17g", c.angle_deg);
-        // n_c = round(angle / 90); the angle is handed out in degrees, so allow its rounding.
-        CHECKF(std::fabs(c.angle_deg / 90 - c.n_c) <= 0.5 + 1e-9, "n_c %d for %.17g degrees",
-               int(c.n_c), c.angle_deg);
+        // n_c = round(angle / 90), at least 1; the angle is handed out in degrees, so allow its
+        // rounding.
+        CHECKF(c.n_c >= 1 && (std::fabs(c.angle_deg / 90 - c.n_c) <= 0.5 + 1e-9 || (c.n_c == 1 && c.angle_deg < 45 + 1e-9)),
+               "n_c %d for %.17g degrees", int(c.n_c), c.angle_deg);
         holes_with_corner[size_t(c.loop)] = 1;
         s.corner.push_back(c);
     }

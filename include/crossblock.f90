@@ -43,6 +43,14 @@
 !     field corner numbers, and the triangle and vertex numbers they give). The raw cb_*
 !     interfaces keep C's 0-based indices. Text positions are as in C: line and column are
 !     1-based, the byte offset is 0-based (-1 when there is none).
+!   - The layout is 1-BASED throughout: node, arc and block numbers, the node, arc and
+!     block numbers handed back (an arc's from and to, a block's corners(4)), the refs of
+!     nodes and arcs (singularity, field corner, separatrix, loop or feature number), and a
+!     block's sides 1 to 4: side s runs from corners(s) to corners(mod(s, 4) + 1).
+!     cbf_result_block_side hands back the side's arcs(:) as arc numbers and a logical
+!     reversed(:) beside it (true where the side runs the arc from `to` to `from`), where C
+!     packs both into 2 * arc + reversed. The kinds stay the CB_NODE_* and CB_ARC_* values.
+!   - Messages are the C library's: an index out of range is named as C's 0-based index.
 !   - Coordinates are real(c_double) arrays of shape (2, n) in Fortran order: xy(1, i) and
 !     xy(2, i) are x and y of point i; C's "n x 2 doubles, row-major" is exactly that
 !     memory, and an "n x 3" C array of indices is a (3, n) Fortran array. Arrays of points
@@ -97,6 +105,8 @@ module crossblock
             CB_STAGE_DIVISIONS, CB_STAGE_MESH
   public :: CB_CONTEXT_OVERHEAD
   public :: CB_FORMAT_AUTO, CB_FORMAT_CBG, CB_FORMAT_POLY
+  public :: CB_NODE_SINGULARITY, CB_NODE_CORNER, CB_NODE_LANDING, CB_NODE_T_JUNCTION
+  public :: CB_ARC_BOUNDARY, CB_ARC_FEATURE, CB_ARC_INTERIOR
 
   ! The version of this module's header (cb_version_number_c() is the library's).
   integer(c_int32_t), parameter :: CB_VERSION_MAJOR = 0
@@ -140,6 +150,17 @@ module crossblock
   integer(c_int32_t), parameter :: CB_FORMAT_AUTO = 0 ! by the name's extension
   integer(c_int32_t), parameter :: CB_FORMAT_CBG = 1  ! crossblock format v1
   integer(c_int32_t), parameter :: CB_FORMAT_POLY = 2 ! Triangle's .poly
+
+  ! What a layout node is (cbf_result_layout_node); its ref is, 1-based:
+  integer(c_int32_t), parameter :: CB_NODE_SINGULARITY = 0 ! a singular point: its singularity number
+  integer(c_int32_t), parameter :: CB_NODE_CORNER = 1      ! a field corner: its field corner number
+  integer(c_int32_t), parameter :: CB_NODE_LANDING = 2     ! a separatrix's end on a loop or feature: that separatrix
+  integer(c_int32_t), parameter :: CB_NODE_T_JUNCTION = 3  ! a separatrix's end on another: the one that stopped
+
+  ! What a layout arc lies on (cbf_result_layout_arc); its ref is, 1-based:
+  integer(c_int32_t), parameter :: CB_ARC_BOUNDARY = 0     ! a piece of loop ref, the domain on its left
+  integer(c_int32_t), parameter :: CB_ARC_FEATURE = 1      ! a piece of feature ref
+  integer(c_int32_t), parameter :: CB_ARC_INTERIOR = 2     ! a piece of separatrix ref
 
   ! ------------------------------------------------------------------------- cb_options --
 
@@ -216,6 +237,8 @@ module crossblock
   public :: cb_decompose, cb_result_stage, cb_result_geometry, cb_result_report, cb_result_svg, &
             cb_result_msh, cb_result_vtk, cb_result_triangles, cb_result_triangle_adjacency
   public :: cb_result_field_counts, cb_result_singularity, cb_result_field_corner, cb_result_crosses
+  public :: cb_result_layout_counts, cb_result_layout_node, cb_result_layout_arc, cb_result_block, &
+            cb_result_block_side
 
   interface
     ! --- version, status
@@ -533,6 +556,55 @@ module crossblock
       integer(c_int32_t), intent(inout) :: n_vertices
       integer(c_int32_t) :: status
     end function cb_result_crosses
+    ! The block layout (from CB_STAGE_LAYOUT on).
+    function cb_result_layout_counts(r, nodes, arcs, blocks, separatrices, t_junctions) &
+        bind(C, name="cb_result_layout_counts") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), intent(inout) :: nodes, arcs, blocks, separatrices, t_junctions
+      integer(c_int32_t) :: status
+    end function cb_result_layout_counts
+    ! i and ref are 0-based.
+    function cb_result_layout_node(r, i, kind, x, y, z, ref) bind(C, name="cb_result_layout_node") &
+        result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: kind
+      real(c_double), intent(inout) :: x, y, z
+      integer(c_int32_t), intent(inout) :: ref
+      integer(c_int32_t) :: status
+    end function cb_result_layout_node
+    ! i, ref, from and to are 0-based; xy points to n_points x 2 doubles (c_f_pointer to (2, n_points)).
+    function cb_result_layout_arc(r, i, kind, ref, from, to, xy, n_points) bind(C, name="cb_result_layout_arc") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: kind, ref, from, to
+      type(c_ptr), intent(inout) :: xy
+      integer(c_int32_t), intent(inout) :: n_points
+      integer(c_int32_t) :: status
+    end function cb_result_layout_arc
+    ! i and the corners (node indices) are 0-based.
+    function cb_result_block(r, i, corners, area) bind(C, name="cb_result_block") result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: corners(4)
+      real(c_double), intent(inout) :: area
+      integer(c_int32_t) :: status
+    end function cb_result_block
+    ! block and side (0..3) are 0-based; arcs points to n_arcs int32_t, each 2 * arc + reversed.
+    function cb_result_block_side(r, block, side, arcs, n_arcs) bind(C, name="cb_result_block_side") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: block, side
+      type(c_ptr), intent(inout) :: arcs
+      integer(c_int32_t), intent(inout) :: n_arcs
+      integer(c_int32_t) :: status
+    end function cb_result_block_side
   end interface
 
   ! The C library's strlen, to read NUL-terminated messages of any length.
@@ -576,6 +648,8 @@ module crossblock
   public :: cbf_decompose, cbf_result_stage, cbf_result_geometry, cbf_result_report, cbf_result_svg, &
             cbf_result_msh, cbf_result_vtk, cbf_result_triangles, cbf_result_triangle_adjacency
   public :: cbf_result_field_counts, cbf_result_singularity, cbf_result_field_corner, cbf_result_crosses
+  public :: cbf_result_layout_counts, cbf_result_layout_node, cbf_result_layout_arc, cbf_result_block, &
+            cbf_result_block_side
 
   ! Geometry text as one string (lines separated by new_line('a')) or as an array of lines
   ! (each trimmed; a fixed-length character array read from a namelist or a file works).
@@ -1354,5 +1428,136 @@ contains
     end if
     call finish(status, res%ctx, "cbf_result_crosses", ierr, res%ptr)
   end subroutine cbf_result_crosses
+
+  ! ----------------------------------------------------------------------- the layout --
+  ! From CB_STAGE_LAYOUT on (CB_ERR_USAGE before): the separatrices cut the domain into
+  ! blocks, each a topological quad (paper §5, §7). Every number taken or given is 1-BASED
+  ! (C's 0-based index + 1); see the conventions at the top of this module.
+
+  ! How many nodes, arcs and blocks the layout has, how many separatrices were traced (the
+  ! separatrix numbers of refs run up to it; a few, withdrawn along a boundary, are no arc),
+  ! and how many stop on another (T-junctions). 0 each on failure.
+  subroutine cbf_result_layout_counts(res, nodes, arcs, blocks, separatrices, t_junctions, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: nodes, arcs, blocks, separatrices, t_junctions
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: n, a, b, s, t, status
+    n = 0
+    a = 0
+    b = 0
+    s = 0
+    t = 0
+    status = cb_result_layout_counts(res%ptr, n, a, b, s, t)
+    if (present(nodes)) nodes = int(n)
+    if (present(arcs)) arcs = int(a)
+    if (present(blocks)) blocks = int(b)
+    if (present(separatrices)) separatrices = int(s)
+    if (present(t_junctions)) t_junctions = int(t)
+    call finish(status, res%ctx, "cbf_result_layout_counts", ierr, res%ptr)
+  end subroutine cbf_result_layout_counts
+
+  ! Node number i: its kind (CB_NODE_*), where it is (z = 0 in the plane), and ref, the
+  ! number of what it is (a singularity, a field corner, or the separatrix that lands or
+  ! stops there). On failure kind = -1, x = y = z = 0, ref = 0.
+  subroutine cbf_result_layout_node(res, i, kind, x, y, z, ref, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: kind, ref
+    real(c_double), intent(out), optional :: x, y, z
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: k, rf, status
+    real(c_double) :: cx, cy, cz
+    k = -1
+    rf = -1
+    cx = 0
+    cy = 0
+    cz = 0
+    status = cb_result_layout_node(res%ptr, int(i - 1, c_int32_t), k, cx, cy, cz, rf)
+    if (present(kind)) kind = int(k)
+    if (present(x)) x = cx
+    if (present(y)) y = cy
+    if (present(z)) z = cz
+    if (present(ref)) ref = int(rf) + 1
+    call finish(status, res%ctx, "cbf_result_layout_node", ierr, res%ptr)
+  end subroutine cbf_result_layout_node
+
+  ! Arc number i: its kind (CB_ARC_*), ref (the loop, feature or separatrix it is a piece
+  ! of), its end nodes from and to, and its polyline copied into xy(2, n) from node `from`
+  ! to node `to`. On failure kind = -1, ref = from = to = 0 and xy has 0 points.
+  subroutine cbf_result_layout_arc(res, i, kind, ref, from, to, xy, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: kind, ref, from, to
+    real(c_double), allocatable, intent(out), optional :: xy(:, :)
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: k, rf, f, t, n, status
+    type(c_ptr) :: p
+    k = -1
+    rf = -1
+    f = -1
+    t = -1
+    n = 0
+    p = c_null_ptr
+    status = cb_result_layout_arc(res%ptr, int(i - 1, c_int32_t), k, rf, f, t, p, n)
+    if (status /= CB_OK) n = 0
+    if (present(kind)) kind = int(k)
+    if (present(ref)) ref = int(rf) + 1
+    if (present(from)) from = int(f) + 1
+    if (present(to)) to = int(t) + 1
+    if (present(xy)) call copy_points(p, n, xy)
+    call finish(status, res%ctx, "cbf_result_layout_arc", ierr, res%ptr)
+  end subroutine cbf_result_layout_arc
+
+  ! Block number i: its four corner nodes, counter-clockwise, and its area. Side s (1 to 4)
+  ! runs from corners(s) to corners(mod(s, 4) + 1). On failure corners = 0, area = 0.
+  subroutine cbf_result_block(res, i, corners, area, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: corners(4)
+    real(c_double), intent(out), optional :: area
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: c(4), status
+    real(c_double) :: a
+    c = -1
+    a = 0
+    status = cb_result_block(res%ptr, int(i - 1, c_int32_t), c, a)
+    if (present(corners)) corners = int(c) + 1
+    if (present(area)) area = a
+    call finish(status, res%ctx, "cbf_result_block", ierr, res%ptr)
+  end subroutine cbf_result_block
+
+  ! The arcs along side `side` (1 to 4) of block `block`, in order, copied: arcs(:) their
+  ! numbers, reversed(:) true where the side runs the arc from its `to` to its `from`. The
+  ! side's nodes are the first arc's start and every arc's end; those strictly inside the
+  ! side are T-junctions or landing points of a neighbour. On failure both are empty.
+  subroutine cbf_result_block_side(res, block, side, arcs, reversed, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: block, side
+    integer, allocatable, intent(out), optional :: arcs(:)
+    logical, allocatable, intent(out), optional :: reversed(:)
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: n, status
+    integer(c_int32_t), pointer :: view(:)
+    type(c_ptr) :: p
+    n = 0
+    p = c_null_ptr
+    status = cb_result_block_side(res%ptr, int(block - 1, c_int32_t), int(side - 1, c_int32_t), p, n)
+    if (status /= CB_OK .or. .not. c_associated(p)) n = 0
+    if (present(arcs)) then
+      allocate(arcs(n))
+      if (n > 0) then
+        call c_f_pointer(p, view, [int(n)])
+        arcs(:) = int(view(:) / 2) + 1
+      end if
+    end if
+    if (present(reversed)) then
+      allocate(reversed(n))
+      if (n > 0) then
+        call c_f_pointer(p, view, [int(n)])
+        reversed(:) = mod(view(:), 2_c_int32_t) == 1
+      end if
+    end if
+    call finish(status, res%ctx, "cbf_result_block_side", ierr, res%ptr)
+  end subroutine cbf_result_block_side
 
 end module crossblock

@@ -274,9 +274,9 @@ cb_status cb_geometry_validate(cb_geometry* g);
  *   loop i: n points, xy being n x 2 doubles, outer loop counter-clockwise, holes clockwise.
  *   feature i: n points, n x 2 doubles.
  *   corner i: on loop `loop` at vertex `vertex`, interior angle in degrees, and
- *     n_c = round(angle / 90) (paper Eq. 10). A vertex is a corner where n_c != 2 or the
- *     input marked it; a hole without corners gets one at its sharpest vertex (n_c = 2),
- *     so no separatrix can spiral round it.
+ *     n_c = round(angle / 90) (paper Eq. 10), but at least 1 (no block has a cusp). A
+ *     vertex is a corner where n_c != 2 or the input marked it; a hole without corners
+ *     gets one at its sharpest vertex (n_c = 2), so no separatrix can spiral round it.
  *   measures: the domain's area and the target size in effect.
  */
 cb_status cb_geometry_counts(const cb_geometry* g, int32_t* loops, int32_t* features,
@@ -301,10 +301,11 @@ typedef struct cb_result cb_result;
  * Runs the pipeline on g (validating it first if needed) up to options->until, and
  * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
  * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
- * result; in this version that is every stage after CB_STAGE_FIELD.
- * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE,
- * CB_ERR_CANCELLED, CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a cross-field that
- * fails its Poincare-Hopf check is one).
+ * result; in this version that is every stage after CB_STAGE_LAYOUT.
+ * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE (e.g. the
+ * layout stage found a block that is not a topological quad: the message names a point
+ * inside it), CB_ERR_CANCELLED, CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a
+ * cross-field that fails its Poincare-Hopf check is one).
  */
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out);
 
@@ -326,7 +327,11 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
  * loops, features and corners; after CB_STAGE_TRIANGULATE the triangles; after
  * CB_STAGE_FIELD a cross at the vertices (at most about 6000 of them, a regular subset of
  * a larger mesh), the singularities as dots (k = -1 blue, k = +1 red) and the field's
- * corners as squares coloured by n_c.
+ * corners as squares coloured by n_c; after CB_STAGE_LAYOUT the blocks instead, each a
+ * <polygon> filled in a light colour of its own, the interior arcs as thin dark lines, the
+ * loops and features black and thicker, the singular points as dots (coloured as before),
+ * the field's corners as small squares and the T-junctions and landing points as small
+ * white circles.
  */
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
 
@@ -337,7 +342,13 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
  * edges), and VTK cell data min_angle_deg. From CB_STAGE_FIELD on the VTK file also has
  * point data "cross" (a vector: the cross's first direction, unit length) and "distance"
  * (to the nearest loop or feature), and cell data "singularity_index" (k of each triangle,
- * 0 in a regular one). The MSH file stays the triangles.
+ * 0 in a regular one). From CB_STAGE_LAYOUT on the VTK file is the block layout instead:
+ * an UNSTRUCTURED_GRID whose points are the arcs' polylines (cb_result_layout_arc, arc by
+ * arc, z = 0), with one VTK_POLY_LINE cell (type 4) per arc in arc order, then one
+ * VTK_VERTEX cell (type 1) per node in node order, on an end point of an arc at it (a node
+ * on no arc, which a valid layout has not, gets a point of its own after the arcs'); cell
+ * data "arc_kind" (CB_ARC_*) and "arc_ref", both -1 on node cells, and "node_kind"
+ * (CB_NODE_*), -1 on arc cells. The MSH file stays the triangles.
  */
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length);
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length);
@@ -396,6 +407,47 @@ cb_status cb_result_field_corner(const cb_result* r, int32_t i, int32_t* vertex,
                                  int32_t* n_c);
 cb_status cb_result_crosses(const cb_result* r, const double** theta, const double** frames,
                             int32_t* n_vertices);
+
+/* What a layout node is (cb_result_layout_node). */
+#define CB_NODE_SINGULARITY 0  /* a singular point; ref: cb_result_singularity index */
+#define CB_NODE_CORNER 1       /* a field corner; ref: cb_result_field_corner index */
+#define CB_NODE_LANDING 2      /* where a separatrix ends on a loop or feature; ref: separatrix */
+#define CB_NODE_T_JUNCTION 3   /* where a separatrix ends on another; ref: the one that stopped */
+
+/* What a layout arc lies on (cb_result_layout_arc). */
+#define CB_ARC_BOUNDARY 0      /* a piece of loop ref, the domain on its left */
+#define CB_ARC_FEATURE 1       /* a piece of feature ref */
+#define CB_ARC_INTERIOR 2      /* a piece of separatrix ref */
+
+/*
+ * The block layout (from CB_STAGE_LAYOUT on; CB_ERR_USAGE before): the separatrices cut
+ * the domain into blocks, each a topological quad. Any out pointer may be NULL; on failure
+ * the outs are left unchanged. Indices are 0-based; an index out of range is CB_ERR_USAGE.
+ *   layout_counts: the nodes, arcs and blocks; the separatrices traced (separatrix
+ *     indices run below this; a few, withdrawn where they ran along a boundary, are no
+ *     arc), and how many of them stop on another (T-junctions: partial contiguity, paper
+ *     Fig. 20).
+ *   layout_node i: its kind (CB_NODE_*), where it is (z = 0 in the plane), and ref as the
+ *     kind says.
+ *   layout_arc i: its kind (CB_ARC_*), ref (loop, feature or separatrix index), its end
+ *     nodes, and its polyline: n_points x 2 doubles from node `from` to node `to`. No node
+ *     lies inside an arc.
+ *   block i: its four corner nodes, counter-clockwise, and its area. Side s (0..3) runs
+ *     from corners[s] to corners[(s + 1) % 4].
+ *   block_side: the arcs along side s of a block, in order: n_arcs >= 1 entries, each
+ *     2 * arc, or 2 * arc + 1 when the side runs the arc from `to` to `from`. The side's
+ *     nodes are the first entry's start and every entry's end; those strictly inside the
+ *     side are T-junctions or landing points of a neighbour, not corners of this block.
+ */
+cb_status cb_result_layout_counts(const cb_result* r, int32_t* nodes, int32_t* arcs, int32_t* blocks,
+                                  int32_t* separatrices, int32_t* t_junctions);
+cb_status cb_result_layout_node(const cb_result* r, int32_t i, int32_t* kind, double* x, double* y,
+                                double* z, int32_t* ref);
+cb_status cb_result_layout_arc(const cb_result* r, int32_t i, int32_t* kind, int32_t* ref, int32_t* from,
+                               int32_t* to, const double** xy, int32_t* n_points);
+cb_status cb_result_block(const cb_result* r, int32_t i, int32_t corners[4], double* area);
+cb_status cb_result_block_side(const cb_result* r, int32_t block, int32_t side, const int32_t** arcs,
+                               int32_t* n_arcs);
 
 #ifdef __cplusplus
 }

@@ -19,6 +19,9 @@
 #include "io/mesh_files.hpp"
 #include "io/report.hpp"
 #include "io/svg.hpp"
+#include "layout/build_layout.hpp"
+#include "layout/layout.hpp"
+#include "layout/separatrices.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/triangulate.hpp"
 
@@ -38,6 +41,13 @@ static_assert(CB_VERSION_NUMBER == kVersionNumber, "crossblock.h version must ma
 static_assert(CB_MAX_LINE_LENGTH == kMaxLineLength && CB_MAX_INPUT_VERTICES == kMaxInputVertices &&
                   CB_MAX_METRIC_SAMPLES == kMaxMetricSamples,
               "crossblock.h limits must match geometry/limits.hpp");
+static_assert(CB_NODE_SINGULARITY == int32_t(NodeKind::singularity) && CB_NODE_CORNER == int32_t(NodeKind::corner) &&
+                  CB_NODE_LANDING == int32_t(NodeKind::landing) &&
+                  CB_NODE_T_JUNCTION == int32_t(NodeKind::t_junction),
+              "crossblock.h CB_NODE_* must match layout/layout.hpp");
+static_assert(CB_ARC_BOUNDARY == int32_t(ArcKind::boundary) && CB_ARC_FEATURE == int32_t(ArcKind::feature) &&
+                  CB_ARC_INTERIOR == int32_t(ArcKind::interior),
+              "crossblock.h CB_ARC_* must match layout/layout.hpp");
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "points are handed out as n x 2 doubles");
 static_assert(sizeof(TangentFrame) == 9 * sizeof(double), "frames are handed out as n x 9 doubles");
 
@@ -72,6 +82,8 @@ struct cb_result {
     double triangulate_ms = 0;
     CrossField* field = nullptr;              // from CB_STAGE_FIELD on
     double field_ms = 0;
+    Layout* layout = nullptr;                 // from CB_STAGE_LAYOUT on
+    double layout_ms = 0;
 };
 
 namespace {
@@ -581,6 +593,20 @@ void field_stage(cb_result& r, const cb_options& o) {
         throw Failure(Status::cancelled, {}, "cancelled by the progress callback after field");
 }
 
+// Separatrices traced over the field, then the blocks they cut (paper §5, §7). An invalid
+// layout is a Failure(Status::stage) from build_layout, never a result.
+void layout_stage(cb_result& r, const cb_options& o) {
+    Clock::time_point start = Clock::now();
+    Separatrices traced = trace_separatrices(*r.trimesh, *r.field, SeparatrixOptions{}, &r.ctx->arena);
+    void* p = r.ctx->arena.allocate(sizeof(Layout), alignof(Layout));
+    r.layout = new (p) Layout(
+        build_layout(r.geometry->domain, *r.trimesh, *r.field, std::move(traced), &r.ctx->arena));
+    r.stage = CB_STAGE_LAYOUT;
+    r.layout_ms = ms_since(start);
+    if (!progress(o, CB_STAGE_LAYOUT, 1.0))
+        throw Failure(Status::cancelled, {}, "cancelled by the progress callback after layout");
+}
+
 }  // namespace
 
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
@@ -611,12 +637,13 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
         if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
         if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
-        if (o.until > CB_STAGE_FIELD) {
+        if (o.until >= CB_STAGE_LAYOUT) layout_stage(*run, o);
+        if (o.until > CB_STAGE_LAYOUT) {
             char message[Failure::kMessageCapacity];
             std::snprintf(message, sizeof message,
                           "the %s stage is not implemented in crossblock %s (stop at the "
-                          "field stage: until = CB_STAGE_FIELD, or --until field)",
-                          kStageNames[CB_STAGE_LAYOUT], kVersionString);
+                          "layout stage: until = CB_STAGE_LAYOUT, or --until layout)",
+                          kStageNames[CB_STAGE_DIVISIONS], kVersionString);
             throw Failure(Status::not_implemented, {}, message);
         }
         run->total_ms = d.parse_ms + ms_since(start);
@@ -655,6 +682,8 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
         run.triangulate_ms = r->triangulate_ms;
         run.field = r->field;
         run.field_ms = r->field_ms;
+        run.layout = r->layout;
+        run.layout_ms = r->layout_ms;
         write_report(run, out);
     });
 }
@@ -662,7 +691,9 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
     return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
-        if (r->field)
+        if (r->layout)
+            write_layout_svg(r->geometry->domain, *r->trimesh, *r->field, *r->layout, out);
+        else if (r->field)
             write_field_svg(r->geometry->domain, *r->trimesh, *r->field, out);
         else if (r->trimesh)
             write_trimesh_svg(r->geometry->domain, *r->trimesh, out);
@@ -698,6 +729,10 @@ cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
 }
 
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length) {
+    // At the layout stage the picture a viewer wants is the layout's arcs and nodes.
+    if (r && r->layout)
+        return render(r->ctx, vtk, length, "cb_result_vtk: vtk is NULL",
+                      [&](std::pmr::string& out) { write_layout_vtk(r->geometry->domain, *r->layout, out); });
     return mesh_file(r, vtk, length, "cb_result_vtk",
                      [](const Domain& d, const TriMesh& m, const CrossField* f, std::pmr::string& out) {
                          write_trimesh_vtk(d, m, f, out);
@@ -744,10 +779,12 @@ const CrossField* field_of(const cb_result* r, const char* what, cb_status* stat
     return r->field;
 }
 
-cb_status index_error(const cb_result* r, const char* what, int32_t i, std::size_t n, const char* things) {
+// whole is what holds the things: the "field" (singularities, corners) or the "layout" (nodes, ...).
+cb_status index_error(const cb_result* r, const char* what, int32_t i, std::size_t n, const char* things,
+                      const char* whole = "field") {
     char message[160];
-    std::snprintf(message, sizeof message, "%s: index %d out of range: the field has %zu %s", what,
-                  int(i), n, things);
+    std::snprintf(message, sizeof message, "%s: index %d out of range: the %s has %zu %s", what,
+                  int(i), whole, n, things);
     return usage(r->ctx, message);
 }
 
@@ -806,5 +843,107 @@ cb_status cb_result_crosses(const cb_result* r, const double** theta, const doub
     if (theta) *theta = f->theta.data();
     if (frames) *frames = reinterpret_cast<const double*>(f->frames.data());
     if (n_vertices) *n_vertices = int32_t(f->theta.size());
+    return CB_OK;
+}
+
+namespace {
+
+// The layout of a result, or a usage error naming the call.
+const Layout* layout_of(const cb_result* r, const char* what, cb_status* status) {
+    if (!r) {
+        *status = CB_ERR_USAGE;
+        return nullptr;
+    }
+    if (!r->layout) {
+        char message[128];
+        std::snprintf(message, sizeof message, "%s: the result has no layout before the layout stage", what);
+        *status = usage(r->ctx, message);
+        return nullptr;
+    }
+    return r->layout;
+}
+
+}  // namespace
+
+cb_status cb_result_layout_counts(const cb_result* r, int32_t* nodes, int32_t* arcs, int32_t* blocks,
+                                  int32_t* separatrices, int32_t* t_junctions) {
+    cb_status s = CB_OK;
+    const Layout* l = layout_of(r, "cb_result_layout_counts", &s);
+    if (!l) return s;
+    clear_error(r->ctx);
+    if (nodes) *nodes = int32_t(l->nodes.size());
+    if (arcs) *arcs = int32_t(l->arcs.size());
+    if (blocks) *blocks = int32_t(l->blocks.size());
+    if (separatrices) *separatrices = int32_t(l->separatrices.lines.size());
+    if (t_junctions) *t_junctions = l->separatrices.t_junctions;
+    return CB_OK;
+}
+
+cb_status cb_result_layout_node(const cb_result* r, int32_t i, int32_t* kind, double* x, double* y,
+                                double* z, int32_t* ref) {
+    cb_status s = CB_OK;
+    const Layout* l = layout_of(r, "cb_result_layout_node", &s);
+    if (!l) return s;
+    if (i < 0 || std::size_t(i) >= l->nodes.size())
+        return index_error(r, "cb_result_layout_node", i, l->nodes.size(), "nodes", "layout");
+    clear_error(r->ctx);
+    const LayoutNode& n = l->nodes[std::size_t(i)];
+    if (kind) *kind = int32_t(n.kind);
+    if (x) *x = n.at.x;
+    if (y) *y = n.at.y;
+    if (z) *z = 0;  // a planar domain
+    if (ref) *ref = n.ref;
+    return CB_OK;
+}
+
+cb_status cb_result_layout_arc(const cb_result* r, int32_t i, int32_t* kind, int32_t* ref, int32_t* from,
+                               int32_t* to, const double** xy, int32_t* n_points) {
+    cb_status s = CB_OK;
+    const Layout* l = layout_of(r, "cb_result_layout_arc", &s);
+    if (!l) return s;
+    if (i < 0 || std::size_t(i) >= l->arcs.size())
+        return index_error(r, "cb_result_layout_arc", i, l->arcs.size(), "arcs", "layout");
+    clear_error(r->ctx);
+    const LayoutArc& a = l->arcs[std::size_t(i)];
+    if (kind) *kind = int32_t(a.kind);
+    if (ref) *ref = a.ref;
+    if (from) *from = a.from;
+    if (to) *to = a.to;
+    if (xy) *xy = reinterpret_cast<const double*>(l->points.data() + a.first);
+    if (n_points) *n_points = a.count;
+    return CB_OK;
+}
+
+cb_status cb_result_block(const cb_result* r, int32_t i, int32_t corners[4], double* area) {
+    cb_status s = CB_OK;
+    const Layout* l = layout_of(r, "cb_result_block", &s);
+    if (!l) return s;
+    if (i < 0 || std::size_t(i) >= l->blocks.size())
+        return index_error(r, "cb_result_block", i, l->blocks.size(), "blocks", "layout");
+    clear_error(r->ctx);
+    const LayoutBlock& b = l->blocks[std::size_t(i)];
+    if (corners)
+        for (int c = 0; c < 4; ++c) corners[c] = b.corners[c];
+    if (area) *area = b.area;
+    return CB_OK;
+}
+
+cb_status cb_result_block_side(const cb_result* r, int32_t block, int32_t side, const int32_t** arcs,
+                               int32_t* n_arcs) {
+    cb_status s = CB_OK;
+    const Layout* l = layout_of(r, "cb_result_block_side", &s);
+    if (!l) return s;
+    if (block < 0 || std::size_t(block) >= l->blocks.size())
+        return index_error(r, "cb_result_block_side", block, l->blocks.size(), "blocks", "layout");
+    if (side < 0 || side > 3) {
+        char message[128];
+        std::snprintf(message, sizeof message,
+                      "cb_result_block_side: side %d out of range: a block has sides 0 to 3", int(side));
+        return usage(r->ctx, message);
+    }
+    clear_error(r->ctx);
+    const LayoutBlock& b = l->blocks[std::size_t(block)];
+    if (arcs) *arcs = l->block_arcs.data() + b.first + b.side_start[side];
+    if (n_arcs) *n_arcs = b.side_start[side + 1] - b.side_start[side];
     return CB_OK;
 }

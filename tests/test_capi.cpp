@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include "domains.hpp"  // seeded random domains (needs only core/vec2.hpp, no library internals)
+
 namespace {
 
 const char* const kExamples[] = {"square.cbg", "disk.cbg", "lshape.cbg",
@@ -1027,11 +1029,11 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     CHECK(j.get("geometry.w2") == "50");
 }
 
-TEST_CASE("capi: stages after field are CB_ERR_NOT_IMPLEMENTED, with no result") {
+TEST_CASE("capi: stages after layout are CB_ERR_NOT_IMPLEMENTED, with no result") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
     const char* names[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
-    for (int32_t until = CB_STAGE_LAYOUT; until <= CB_STAGE_MESH; ++until) {
+    for (int32_t until = CB_STAGE_DIVISIONS; until <= CB_STAGE_MESH; ++until) {
         CAPTURE(std::string(names[until]));
         cb_options o;
         REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
@@ -1041,8 +1043,10 @@ TEST_CASE("capi: stages after field are CB_ERR_NOT_IMPLEMENTED, with no result")
         CHECK(r == nullptr);
         std::string message = errmsg(ctx);
         CHECK(contains(message, "not implemented"));
-        // It names the first stage that does not exist, the one the run stopped at.
-        CHECK(contains(message, "the layout stage is not implemented"));
+        // It names the first stage that does not exist, the one the run stopped at, and
+        // the last one that does.
+        CHECK(contains(message, "the divisions stage is not implemented"));
+        CHECK(contains(message, "until = CB_STAGE_LAYOUT, or --until layout"));
     }
 }
 
@@ -2058,4 +2062,664 @@ TEST_CASE("capi: the progress callback sees the field stage, and can cancel afte
     CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
     CHECK(r == nullptr);
     CHECK(contains(errmsg(ctx), "after field"));
+}
+
+// ==========================================================================================
+// The layout stage (CB_STAGE_LAYOUT): nodes, arcs, blocks and their sides, read through the API.
+
+namespace {
+
+struct ArcView {
+    int32_t kind = -1, ref = -1, from = -1, to = -1;
+    std::vector<double> xy;  // n_points x 2
+};
+
+struct BlockView {
+    int32_t corners[4] = {-1, -1, -1, -1};
+    double area = 0;
+    std::vector<int32_t> side[4];  // entries 2 * arc + reversed
+    const int32_t* side_at[4] = {nullptr, nullptr, nullptr, nullptr};
+};
+
+// What the layout accessors show, with the field's and the geometry's counts to check refs.
+struct LayoutView {
+    int32_t nodes = 0, arcs = 0, blocks = 0, separatrices = 0, t_junctions = 0;
+    std::vector<int32_t> node_kind, node_ref;
+    std::vector<double> node_at;  // x, y, z per node
+    std::vector<ArcView> arc;
+    std::vector<BlockView> block;
+    int32_t singularities = 0, field_corners = 0, loops = 0, features = 0;
+    double domain_area = 0;
+
+    int32_t count_nodes(int32_t kind) const {
+        return int32_t(std::count(node_kind.begin(), node_kind.end(), kind));
+    }
+    int32_t count_arcs(int32_t kind) const {
+        int32_t n = 0;
+        for (const ArcView& a : arc) n += a.kind == kind;
+        return n;
+    }
+    // Where an entry of a side starts and ends: the arc's ends in the direction it is run.
+    int32_t entry_start(int32_t e) const { return e & 1 ? arc[std::size_t(e >> 1)].to : arc[std::size_t(e >> 1)].from; }
+    int32_t entry_end(int32_t e) const { return e & 1 ? arc[std::size_t(e >> 1)].from : arc[std::size_t(e >> 1)].to; }
+};
+
+LayoutView layout_view(const cb_result* r) {
+    LayoutView v;
+    REQUIRE(cb_result_layout_counts(r, &v.nodes, &v.arcs, &v.blocks, &v.separatrices, &v.t_junctions) == CB_OK);
+    for (int32_t i = 0; i < v.nodes; ++i) {
+        int32_t kind = -1, ref = -1;
+        double x = 0, y = 0, z = 1;
+        REQUIRE(cb_result_layout_node(r, i, &kind, &x, &y, &z, &ref) == CB_OK);
+        v.node_kind.push_back(kind);
+        v.node_ref.push_back(ref);
+        v.node_at.insert(v.node_at.end(), {x, y, z});
+    }
+    for (int32_t i = 0; i < v.arcs; ++i) {
+        ArcView a;
+        const double* xy = nullptr;
+        int32_t n = -1;
+        REQUIRE(cb_result_layout_arc(r, i, &a.kind, &a.ref, &a.from, &a.to, &xy, &n) == CB_OK);
+        REQUIRE(n >= 0);
+        REQUIRE((n == 0 || xy != nullptr));
+        if (n > 0) a.xy.assign(xy, xy + 2 * std::size_t(n));
+        v.arc.push_back(std::move(a));
+    }
+    for (int32_t i = 0; i < v.blocks; ++i) {
+        BlockView b;
+        REQUIRE(cb_result_block(r, i, b.corners, &b.area) == CB_OK);
+        for (int32_t s = 0; s < 4; ++s) {
+            const int32_t* entries = nullptr;
+            int32_t n = -1;
+            REQUIRE(cb_result_block_side(r, i, s, &entries, &n) == CB_OK);
+            REQUIRE(n >= 0);
+            b.side_at[s] = entries;
+            if (n > 0) b.side[s].assign(entries, entries + n);
+        }
+        v.block.push_back(std::move(b));
+    }
+    REQUIRE(cb_result_field_counts(r, &v.singularities, &v.field_corners, nullptr) == CB_OK);
+    const cb_geometry* g = nullptr;
+    REQUIRE(cb_result_geometry(r, &g) == CB_OK);
+    REQUIRE(cb_geometry_counts(g, &v.loops, &v.features, nullptr, nullptr) == CB_OK);
+    REQUIRE(cb_geometry_measures(g, &v.domain_area, nullptr) == CB_OK);
+    return v;
+}
+
+// Everything a valid layout must satisfy, as seen from the API: the first problems found, "" each.
+std::vector<std::string> layout_problems(const cb_result* r, const LayoutView& v) {
+    std::vector<std::string> p;
+    auto bad = [&](const std::string& what) {
+        if (p.size() < 8) p.push_back(what);
+    };
+    const double* mesh_xy = nullptr;
+    int32_t nv = 0;
+    if (cb_result_triangles(r, &mesh_xy, &nv, nullptr, nullptr) != CB_OK) bad("no triangulation");
+    auto node_x = [&](int32_t n) { return v.node_at[3 * std::size_t(n)]; };
+    auto node_y = [&](int32_t n) { return v.node_at[3 * std::size_t(n) + 1]; };
+
+    // Nodes: a kind, a ref of that kind, where the field put it.
+    for (int32_t i = 0; i < v.nodes; ++i) {
+        int32_t kind = v.node_kind[std::size_t(i)], ref = v.node_ref[std::size_t(i)];
+        std::string at = "node " + std::to_string(i) + ": ";
+        if (v.node_at[3 * std::size_t(i) + 2] != 0) bad(at + "z is not 0");
+        if (kind == CB_NODE_SINGULARITY) {
+            double x = 0, y = 0;
+            if (ref < 0 || ref >= v.singularities ||
+                cb_result_singularity(r, ref, nullptr, &x, &y, nullptr, nullptr) != CB_OK)
+                bad(at + "singularity ref " + std::to_string(ref) + " out of range");
+            else if (x != node_x(i) || y != node_y(i))
+                bad(at + "not at its singularity");
+        } else if (kind == CB_NODE_CORNER) {
+            int32_t vertex = -1;
+            if (ref < 0 || ref >= v.field_corners ||
+                cb_result_field_corner(r, ref, &vertex, nullptr, nullptr) != CB_OK || vertex < 0 || vertex >= nv)
+                bad(at + "corner ref " + std::to_string(ref) + " out of range");
+            else if (mesh_xy[2 * vertex] != node_x(i) || mesh_xy[2 * vertex + 1] != node_y(i))
+                bad(at + "not at its corner's vertex");
+        } else if (kind == CB_NODE_LANDING || kind == CB_NODE_T_JUNCTION) {
+            if (ref < 0 || ref >= v.separatrices) bad(at + "separatrix ref " + std::to_string(ref) + " out of range");
+        } else {
+            bad(at + "kind " + std::to_string(kind) + " is no CB_NODE_*");
+        }
+    }
+
+    // Arcs: a kind and ref, valid end nodes, a polyline from one to the other.
+    std::vector<int32_t> node_arcs(std::size_t(v.nodes), 0);
+    for (int32_t i = 0; i < v.arcs; ++i) {
+        const ArcView& a = v.arc[std::size_t(i)];
+        std::string at = "arc " + std::to_string(i) + ": ";
+        int32_t refs = a.kind == CB_ARC_BOUNDARY ? v.loops
+                       : a.kind == CB_ARC_FEATURE ? v.features
+                       : a.kind == CB_ARC_INTERIOR ? v.separatrices
+                                                   : -1;
+        if (refs < 0) bad(at + "kind " + std::to_string(a.kind) + " is no CB_ARC_*");
+        else if (a.ref < 0 || a.ref >= refs) bad(at + "ref " + std::to_string(a.ref) + " out of range");
+        if (a.from < 0 || a.from >= v.nodes || a.to < 0 || a.to >= v.nodes) {
+            bad(at + "an end node out of range");
+            continue;
+        }
+        ++node_arcs[std::size_t(a.from)];
+        ++node_arcs[std::size_t(a.to)];
+        std::size_t n = a.xy.size() / 2;
+        if (n < 2) {
+            bad(at + std::to_string(n) + " points");
+            continue;
+        }
+        if (a.xy[0] != node_x(a.from) || a.xy[1] != node_y(a.from)) bad(at + "does not start at its node");
+        if (a.xy[2 * n - 2] != node_x(a.to) || a.xy[2 * n - 1] != node_y(a.to)) bad(at + "does not end at its node");
+    }
+    for (int32_t i = 0; i < v.nodes; ++i)
+        if (node_arcs[std::size_t(i)] == 0) bad("node " + std::to_string(i) + " is on no arc");
+
+    // Blocks: four distinct corners, sides that chain node to node from corner to corner, the
+    // side arrays tiling one array, every arc on as many block sides as it has sides in the domain.
+    std::vector<std::pair<const int32_t*, std::size_t>> pieces;
+    std::vector<int32_t> forward(std::size_t(v.arcs), 0), backward(std::size_t(v.arcs), 0);
+    double area_sum = 0;
+    for (int32_t b = 0; b < v.blocks; ++b) {
+        const BlockView& block = v.block[std::size_t(b)];
+        std::string at = "block " + std::to_string(b) + ": ";
+        std::set<int32_t> distinct(block.corners, block.corners + 4);
+        if (distinct.size() != 4) bad(at + "its corners are not four distinct nodes");
+        if (!(block.area > 0)) bad(at + "area " + std::to_string(block.area));
+        area_sum += block.area;
+        double twice = 0;  // the polygon of its sides, by the shoelace formula
+        bool chained = true;
+        for (int32_t s = 0; s < 4; ++s) {
+            const std::vector<int32_t>& side = block.side[s];
+            pieces.emplace_back(block.side_at[s], side.size());
+            if (side.empty()) {
+                bad(at + "side " + std::to_string(s) + " has no arc");
+                chained = false;
+                continue;
+            }
+            int32_t node = block.corners[s];
+            for (int32_t e : side) {
+                if (e < 0 || e >= 2 * v.arcs) {
+                    bad(at + "entry " + std::to_string(e) + " out of range");
+                    chained = false;
+                    break;
+                }
+                if (v.entry_start(e) != node) chained = false;
+                node = v.entry_end(e);
+                (e & 1 ? backward : forward)[std::size_t(e >> 1)]++;
+                const std::vector<double>& xy = v.arc[std::size_t(e >> 1)].xy;
+                std::size_t n = xy.size() / 2;
+                for (std::size_t k = 0; k + 1 < n; ++k) {
+                    std::size_t i = e & 1 ? n - 1 - k : k, j = e & 1 ? n - 2 - k : k + 1;
+                    twice += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+                }
+            }
+            if (node != block.corners[(s + 1) % 4]) chained = false;
+        }
+        if (!chained) bad(at + "its sides do not run from corner to corner");
+        if (std::fabs(0.5 * twice - block.area) > 1e-9 * std::fabs(block.area))
+            bad(at + "area " + std::to_string(block.area) + ", its polygon's " + std::to_string(0.5 * twice));
+    }
+    if (std::fabs(area_sum - v.domain_area) > 1e-9 * v.domain_area)
+        bad("the blocks' areas sum to " + std::to_string(area_sum) + ", the domain's is " +
+            std::to_string(v.domain_area));
+    std::sort(pieces.begin(), pieces.end());
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        total += pieces[i].second;
+        if (i + 1 < pieces.size() && pieces[i].first + pieces[i].second != pieces[i + 1].first)
+            bad("the block sides are not consecutive pieces of one array");
+    }
+    // A boundary arc has the domain on its left only: one block runs it forward. Interior and
+    // feature arcs have a block on each side, which run them in opposite directions.
+    std::size_t expected = 0;
+    for (int32_t i = 0; i < v.arcs; ++i) {
+        bool boundary = v.arc[std::size_t(i)].kind == CB_ARC_BOUNDARY;
+        expected += boundary ? 1 : 2;
+        if (forward[std::size_t(i)] != 1 || backward[std::size_t(i)] != (boundary ? 0 : 1))
+            bad("arc " + std::to_string(i) + " is run " + std::to_string(forward[std::size_t(i)]) + " times forward, " +
+                std::to_string(backward[std::size_t(i)]) + " backward by the blocks");
+    }
+    if (total != expected)
+        bad("the block sides hold " + std::to_string(total) + " entries, the arcs' sides are " + std::to_string(expected));
+    // A connected planar graph: V - E + F = 2, the faces being the blocks, the holes and the outside.
+    if (v.nodes - v.arcs + v.blocks + v.loops != 2)
+        bad("Euler: " + std::to_string(v.nodes) + " nodes - " + std::to_string(v.arcs) + " arcs + " +
+            std::to_string(v.blocks) + " blocks + " + std::to_string(v.loops) + " loops != 2");
+    return p;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string s;
+    for (const std::string& l : lines) s += l + "\n";
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("capi: layout accessors before the layout stage are CB_ERR_USAGE and leave the outs alone") {
+    Context ctx;
+    for (int32_t until : {CB_STAGE_GEOMETRY, CB_STAGE_TRIANGULATE, CB_STAGE_FIELD}) {
+        CAPTURE(until);
+        cb_result* r = decompose_example(ctx, "square.cbg", until);
+        int32_t a = -5, b = -5, c = -5, d = -5, e = -5, corners[4] = {-5, -5, -5, -5};
+        double x = -5, y = -5, z = -5;
+        const double* xy = &x;
+        const int32_t* entries = &a;
+        CHECK(cb_result_layout_counts(r, &a, &b, &c, &d, &e) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_layout_counts: the result has no layout before the layout stage"));
+        CHECK(cb_result_layout_node(r, 0, &a, &x, &y, &z, &b) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_layout_node: the result has no layout"));
+        CHECK(cb_result_layout_arc(r, 0, &a, &b, &c, &d, &xy, &e) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_layout_arc: the result has no layout"));
+        CHECK(cb_result_block(r, 0, corners, &x) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block: the result has no layout"));
+        CHECK(cb_result_block_side(r, 0, 0, &entries, &a) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block_side: the result has no layout"));
+        CHECK((a == -5 && b == -5 && c == -5 && d == -5 && e == -5));
+        CHECK((corners[0] == -5 && corners[1] == -5 && corners[2] == -5 && corners[3] == -5));
+        CHECK((x == -5 && y == -5 && z == -5 && xy == &x && entries == &a));
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE(j.parse());
+        CHECK_FALSE(j.has("layout{}"));
+        CHECK_FALSE(j.has("timings_ms.layout"));
+    }
+    int32_t i32 = 0, four[4];
+    double dbl = 0;
+    const double* pd = nullptr;
+    const int32_t* pi = nullptr;
+    CHECK(cb_result_layout_counts(nullptr, &i32, &i32, &i32, &i32, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_layout_node(nullptr, 0, &i32, &dbl, &dbl, &dbl, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_layout_arc(nullptr, 0, &i32, &i32, &i32, &i32, &pd, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_block(nullptr, 0, four, &dbl) == CB_ERR_USAGE);
+    CHECK(cb_result_block_side(nullptr, 0, 0, &pi, &i32) == CB_ERR_USAGE);
+}
+
+TEST_CASE("capi: layout accessors: indices and sides out of range, NULL outs, the message cleared") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_LAYOUT);
+    int32_t stage = -1;
+    CHECK(cb_result_stage(r, &stage) == CB_OK);
+    CHECK(stage == CB_STAGE_LAYOUT);
+    int32_t nodes = 0, arcs = 0, blocks = 0;
+    REQUIRE(cb_result_layout_counts(r, &nodes, &arcs, &blocks, nullptr, nullptr) == CB_OK);
+    REQUIRE((nodes > 0 && arcs > 0 && blocks > 0));
+    const int32_t big = std::numeric_limits<int32_t>::max(), small = std::numeric_limits<int32_t>::min();
+    for (int32_t bad : {-1, nodes, nodes + 1, big, small}) {
+        CAPTURE(bad);
+        int32_t kind = 77, ref = 77;
+        double x = 77;
+        CHECK(cb_result_layout_node(r, bad, &kind, &x, nullptr, nullptr, &ref) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_layout_node: index " + std::to_string(bad) +
+                                        " out of range: the layout has " + std::to_string(nodes) + " nodes"));
+        CHECK((kind == 77 && ref == 77 && x == 77));
+    }
+    for (int32_t bad : {-1, arcs, big, small}) {
+        CAPTURE(bad);
+        int32_t kind = 77, n = 77;
+        const double* xy = nullptr;
+        CHECK(cb_result_layout_arc(r, bad, &kind, nullptr, nullptr, nullptr, &xy, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_layout_arc: index " + std::to_string(bad) +
+                                        " out of range: the layout has " + std::to_string(arcs) + " arcs"));
+        CHECK((kind == 77 && n == 77 && xy == nullptr));
+    }
+    for (int32_t bad : {-1, blocks, big, small}) {
+        CAPTURE(bad);
+        int32_t corners[4] = {77, 77, 77, 77}, n = 77;
+        double area = 77;
+        const int32_t* entries = nullptr;
+        CHECK(cb_result_block(r, bad, corners, &area) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block: index " + std::to_string(bad) +
+                                        " out of range: the layout has " + std::to_string(blocks) + " blocks"));
+        CHECK((corners[0] == 77 && corners[3] == 77 && area == 77));
+        CHECK(cb_result_block_side(r, bad, 0, &entries, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block_side: index " + std::to_string(bad) + " out of range"));
+        CHECK((entries == nullptr && n == 77));
+    }
+    for (int32_t side : {-1, 4, 5, big, small}) {
+        CAPTURE(side);
+        int32_t n = 77;
+        const int32_t* entries = nullptr;
+        CHECK(cb_result_block_side(r, 0, side, &entries, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block_side: side " + std::to_string(side) +
+                                        " out of range: a block has sides 0 to 3"));
+        CHECK((entries == nullptr && n == 77));
+    }
+    // Every out may be NULL; a success clears the last message.
+    CHECK(cb_result_layout_counts(r, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    CHECK(cb_result_layout_node(r, nodes - 1, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_layout_arc(r, arcs - 1, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_block(r, blocks - 1, nullptr, nullptr) == CB_OK);
+    for (int32_t s = 0; s < 4; ++s) CHECK(cb_result_block_side(r, blocks - 1, s, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+}
+
+TEST_CASE("capi: the examples' layouts: nodes, arcs and blocks agree, sides chain corner to corner, areas sum") {
+    Context ctx;
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
+        LayoutView v = layout_view(r);
+        std::vector<std::string> problems = layout_problems(r, v);
+        CHECK_MESSAGE(problems.empty(), joined(problems));
+        CHECK(v.blocks >= 1);
+        // Every singular point and every field corner starts separatrices: each is a node.
+        CHECK(v.count_nodes(CB_NODE_CORNER) == v.field_corners);
+        CHECK(v.count_nodes(CB_NODE_SINGULARITY) <= v.singularities);
+        // The MSH file stays the triangles of the field stage.
+        const char* text = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_result_msh(r, &text, &length) == CB_OK);
+        std::string layout_msh(text, length);
+        cb_result* field = decompose_example(ctx, name, CB_STAGE_FIELD);
+        REQUIRE(cb_result_msh(field, &text, &length) == CB_OK);
+        CHECK(layout_msh == std::string(text, length));
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: known layouts: the square is 1 block, the L-shape 2, the disk 5, the NACA 0012 valid") {
+    struct Expected {
+        const char* name;
+        int32_t blocks;  // -1: not asserted
+    };
+    const Expected cases[] = {{"square.cbg", 1}, {"lshape.cbg", 2}, {"disk.cbg", 5}, {"naca0012.cbg", -1}};
+    Context ctx;
+    for (const Expected& e : cases) {
+        CAPTURE(std::string(e.name));
+        cb_result* r = decompose_example(ctx, e.name, CB_STAGE_LAYOUT);
+        LayoutView v = layout_view(r);
+        if (e.blocks >= 0) CHECK(v.blocks == e.blocks);
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE(j.parse());
+        CHECK(j.get("layout.blocks_valid") == "true");
+        std::vector<std::string> problems = layout_problems(r, v);
+        CHECK_MESSAGE(problems.empty(), joined(problems));
+    }
+    // The square: its four corners are the nodes, its four sides the arcs, one per block side.
+    cb_result* r = decompose_example(ctx, "square.cbg", CB_STAGE_LAYOUT);
+    LayoutView v = layout_view(r);
+    CHECK(v.nodes == 4);
+    CHECK(v.arcs == 4);
+    CHECK(v.count_arcs(CB_ARC_BOUNDARY) == 4);
+    CHECK(v.separatrices == 0);
+    REQUIRE(v.blocks == 1);
+    for (int32_t s = 0; s < 4; ++s) CHECK(v.block[0].side[s].size() == 1);
+    CHECK(v.block[0].area == doctest::Approx(1).epsilon(1e-12));
+}
+
+TEST_CASE("capi: the report's layout agrees with the accessors") {
+    Context ctx;
+    for (const char* name : {"disk.cbg", "square_hole.cbg", "naca0012.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
+        LayoutView v = layout_view(r);
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE_MESSAGE(j.parse(), json);
+        for (const char* key : {"layout{}", "layout.separatrices", "layout.blocks", "layout.t_junctions",
+                                "layout.spirals_cut", "layout.blocks_valid", "layout.nodes", "layout.arcs",
+                                "layout.withdrawn", "layout.narrow_snaps", "layout.merged_arcs",
+                                "layout.repair_merges", "layout.moved_corners", "layout.min_corner_angle_deg", "timings_ms.layout", "field{}",
+                                "triangulation{}"})
+            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+        for (const char* key : {"divisions{}", "mesh{}", "timings_ms.divisions"})
+            CHECK_MESSAGE(!j.has(key), key << " present in " << json);
+        CHECK(j.get("status") == "ok");
+        CHECK(j.get("layout.blocks") == std::to_string(v.blocks));
+        CHECK(j.get("layout.nodes") == std::to_string(v.nodes));
+        CHECK(j.get("layout.arcs") == std::to_string(v.arcs));
+        CHECK(j.get("layout.t_junctions") == std::to_string(v.t_junctions));
+        // The report's separatrices leave out the withdrawn traces, which are no arc.
+        int withdrawn = std::atoi(j.get("layout.withdrawn").c_str());
+        CHECK(withdrawn >= 0);
+        CHECK(j.get("layout.separatrices") == std::to_string(v.separatrices - withdrawn));
+        CHECK(std::atoi(j.get("layout.spirals_cut").c_str()) >= 0);
+        CHECK(std::atoi(j.get("layout.merged_arcs").c_str()) >= 0);
+        double angle = std::strtod(j.get("layout.min_corner_angle_deg").c_str(), nullptr);
+        CHECK((angle > 0 && angle <= 180));
+        CHECK(std::strtod(j.get("timings_ms.layout").c_str(), nullptr) >= 0);
+        // A separatrix of the layout is an interior arc or joined into one with another.
+        std::set<int32_t> interior_refs;
+        for (const ArcView& a : v.arc)
+            if (a.kind == CB_ARC_INTERIOR) interior_refs.insert(a.ref);
+        CHECK(int32_t(interior_refs.size()) <= v.separatrices - withdrawn);
+    }
+}
+
+TEST_CASE("capi: the SVG of the layout: a polygon per block, arcs by kind, nodes by kind") {
+    Context ctx;
+    for (const char* name : {"disk.cbg", "square_hole.cbg", "naca0012.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
+        LayoutView v = layout_view(r);
+        const char* text = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+        std::string svg(text, length);
+        CHECK(starts_with(svg, "<svg"));
+        CHECK(contains(svg, "crossblock layout"));
+        CHECK(contains(svg, "</svg>\n"));
+        CHECK(count_of(svg, "<polygon ") == std::size_t(v.blocks));
+        // Each block its own colour.
+        std::set<std::string> fills;
+        for (std::size_t at = svg.find("<polygon fill=\""); at != std::string::npos;
+             at = svg.find("<polygon fill=\"", at + 1))
+            fills.insert(svg.substr(at + 15, 7));
+        CHECK(fills.size() == std::size_t(v.blocks));
+        // A subpath per arc: interior dark and thin, loops and features black.
+        CHECK(count_of(path_with_stroke(svg, "#404040"), "M") == std::size_t(v.count_arcs(CB_ARC_INTERIOR)));
+        CHECK(count_of(path_with_stroke(svg, "#000000"), "M") ==
+              std::size_t(v.count_arcs(CB_ARC_BOUNDARY) + v.count_arcs(CB_ARC_FEATURE)));
+        int32_t minus = 0, plus = 0;
+        for (int32_t i = 0; i < v.nodes; ++i) {
+            if (v.node_kind[std::size_t(i)] != CB_NODE_SINGULARITY) continue;
+            int32_t k = 0;
+            REQUIRE(cb_result_singularity(r, v.node_ref[std::size_t(i)], &k, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+            minus += k == -1;
+            plus += k == 1;
+        }
+        CHECK(count_of(svg, "fill=\"#1f77b4\" stroke=\"white\"") == std::size_t(minus));
+        CHECK(count_of(svg, "fill=\"#d62728\" stroke=\"white\"") == std::size_t(plus));
+        CHECK(count_of(svg, "<rect x=") == std::size_t(v.count_nodes(CB_NODE_CORNER)));
+        CHECK(count_of(svg, "fill=\"white\" stroke=\"#1a1a1a\"") ==
+              std::size_t(v.count_nodes(CB_NODE_LANDING) + v.count_nodes(CB_NODE_T_JUNCTION)));
+    }
+}
+
+TEST_CASE("capi: VTK at the layout stage: a poly-line per arc, a vertex per node, their kinds and refs") {
+    Context ctx;
+    for (const char* name : {"square.cbg", "disk.cbg", "square_hole.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
+        LayoutView v = layout_view(r);
+        const char* text = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
+        std::string vtk(text, length);
+        CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\ncrossblock layout of "));
+        std::istringstream in(vtk);
+        std::string line, word;
+        std::getline(in, line);
+        std::getline(in, line);
+        std::getline(in, line);
+        CHECK(line == "ASCII");
+        std::getline(in, line);
+        CHECK(line == "DATASET UNSTRUCTURED_GRID");
+        std::size_t points = 0;
+        for (const ArcView& a : v.arc) points += a.xy.size() / 2;
+        in >> word;
+        CHECK(word == "POINTS");
+        std::size_t n = 0;
+        in >> n >> word;
+        CHECK(n == points);  // every node is on an arc: no point of its own
+        CHECK(word == "double");
+        std::vector<double> xyz(3 * n);
+        for (double& c : xyz) in >> c;
+        REQUIRE(in.good());
+        std::size_t cells = 0, size = 0;
+        in >> word >> cells >> size;
+        CHECK(word == "CELLS");
+        REQUIRE(cells == std::size_t(v.arcs + v.nodes));
+        CHECK(size == points + std::size_t(v.arcs) + 2 * std::size_t(v.nodes));
+        bool arcs_ok = true, nodes_ok = true;
+        for (const ArcView& a : v.arc) {
+            std::size_t count = 0;
+            in >> count;
+            arcs_ok = arcs_ok && count == a.xy.size() / 2;
+            for (std::size_t k = 0; k < count; ++k) {
+                std::size_t p = n;
+                in >> p;
+                arcs_ok = arcs_ok && p < n && k < a.xy.size() / 2 && xyz[3 * p] == a.xy[2 * k] &&
+                          xyz[3 * p + 1] == a.xy[2 * k + 1] && xyz[3 * p + 2] == 0;
+            }
+        }
+        for (int32_t i = 0; i < v.nodes; ++i) {
+            std::size_t count = 0, p = n;
+            in >> count >> p;
+            nodes_ok = nodes_ok && count == 1 && p < n && xyz[3 * p] == v.node_at[3 * std::size_t(i)] &&
+                       xyz[3 * p + 1] == v.node_at[3 * std::size_t(i) + 1];
+        }
+        CHECK(arcs_ok);
+        CHECK(nodes_ok);
+        in >> word >> n;
+        CHECK(word == "CELL_TYPES");
+        CHECK(n == cells);
+        bool types_ok = true;
+        for (std::size_t i = 0; i < cells; ++i) {
+            int type = 0;
+            in >> type;
+            types_ok = types_ok && type == (i < std::size_t(v.arcs) ? 4 : 1);
+        }
+        CHECK(types_ok);
+        in >> word >> n;
+        CHECK(word == "CELL_DATA");
+        CHECK(n == cells);
+        for (const char* array : {"arc_kind", "arc_ref", "node_kind"}) {
+            CAPTURE(std::string(array));
+            std::getline(in, line);
+            if (line.empty()) std::getline(in, line);
+            CHECK(line == "SCALARS " + std::string(array) + " int 1");
+            std::getline(in, line);
+            CHECK(line == "LOOKUP_TABLE default");
+            bool values_ok = true;
+            for (std::size_t i = 0; i < cells; ++i) {
+                int value = -7;
+                in >> value;
+                bool arc = i < std::size_t(v.arcs);
+                int expected = std::string(array) == "arc_kind" ? (arc ? v.arc[i].kind : -1)
+                               : std::string(array) == "arc_ref" ? (arc ? v.arc[i].ref : -1)
+                                                                 : (arc ? -1 : v.node_kind[i - std::size_t(v.arcs)]);
+                values_ok = values_ok && value == expected;
+            }
+            CHECK(values_ok);
+        }
+        CHECK_FALSE(in.fail());
+        in >> word;
+        CHECK(in.eof());  // nothing after node_kind
+    }
+}
+
+TEST_CASE("capi: the progress callback sees the layout stage, and can cancel after it") {
+    Context ctx;
+    cb_geometry* g = parse_ok(ctx, read_text(example_path("lshape.cbg")));
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = CB_STAGE_LAYOUT;
+    struct Log {
+        int calls = 0, layout_done = 0, cancel_at = -1;
+        static int32_t report(void* user, int32_t stage, double fraction) {
+            auto* l = static_cast<Log*>(user);
+            ++l->calls;
+            if (stage == CB_STAGE_LAYOUT && fraction == 1.0) ++l->layout_done;
+            return l->calls == l->cancel_at ? 1 : 0;
+        }
+    } log;
+    o.progress = &Log::report;
+    o.progress_user = &log;
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    CHECK(log.layout_done == 1);
+    Log last;
+    last.cancel_at = log.calls;
+    o.progress_user = &last;
+    r = reinterpret_cast<cb_result*>(&last);
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
+    CHECK(r == nullptr);
+    CHECK(contains(errmsg(ctx), "cancelled by the progress callback after layout"));
+}
+
+TEST_CASE("capi: the layout is deterministic, in one context or two") {
+    Context one, two;
+    LayoutView a = layout_view(decompose_example(one, "naca0012.cbg", CB_STAGE_LAYOUT));
+    LayoutView b = layout_view(decompose_example(one, "naca0012.cbg", CB_STAGE_LAYOUT));
+    LayoutView c = layout_view(decompose_example(two, "naca0012.cbg", CB_STAGE_LAYOUT));
+    for (const LayoutView* other : {&b, &c}) {
+        CHECK(a.node_kind == other->node_kind);
+        CHECK(a.node_ref == other->node_ref);
+        REQUIRE(a.node_at.size() == other->node_at.size());
+        CHECK(std::memcmp(a.node_at.data(), other->node_at.data(), a.node_at.size() * sizeof(double)) == 0);
+        REQUIRE(a.arcs == other->arcs);
+        for (int32_t i = 0; i < a.arcs; ++i) {
+            const ArcView& x = a.arc[std::size_t(i)];
+            const ArcView& y = other->arc[std::size_t(i)];
+            CHECK((x.kind == y.kind && x.ref == y.ref && x.from == y.from && x.to == y.to));
+            REQUIRE(x.xy.size() == y.xy.size());
+            CHECK(std::memcmp(x.xy.data(), y.xy.data(), x.xy.size() * sizeof(double)) == 0);
+        }
+        REQUIRE(a.blocks == other->blocks);
+        for (int32_t i = 0; i < a.blocks; ++i) {
+            const BlockView& x = a.block[std::size_t(i)];
+            const BlockView& y = other->block[std::size_t(i)];
+            CHECK(std::memcmp(x.corners, y.corners, sizeof x.corners) == 0);
+            CHECK(std::memcmp(&x.area, &y.area, sizeof x.area) == 0);
+            for (int32_t s = 0; s < 4; ++s) CHECK(x.side[s] == y.side[s]);
+        }
+    }
+}
+
+TEST_CASE("capi: random domains give a consistent layout or CB_ERR_STAGE with a message, nothing else") {
+    // The layout algorithm does not yet succeed on every domain (docs/layout.md): what the API
+    // promises is that a result is a valid layout, and a failure a stage error, never a fake.
+    constexpr int32_t kDomains = 100;
+    Context ctx;
+    cbtest::Rng rng(20240611);
+    int32_t ok = 0, stage_failed = 0;
+    std::string first_failure;
+    for (int32_t i = 0; i < kDomains; ++i) {
+        cbtest::DomainSpec spec = cbtest::random_domain(rng);
+        // Sizes within a factor of 20 of the domain, as the field's family does, to stay fast.
+        if (spec.size > 0) spec.size = std::max(spec.size, 0.05);
+        for (auto& m : spec.metric) {
+            m.h1 = std::max(m.h1, 0.04);
+            m.h2 = std::max(m.h2, 0.04);
+        }
+        std::string text = cbtest::render_cbg(spec);
+        CAPTURE(i);
+        CAPTURE(text);
+        cb_geometry* g = parse_ok(ctx, text, "random.cbg");
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_LAYOUT;
+        cb_result* r = reinterpret_cast<cb_result*>(&o);
+        cb_status s = cb_decompose(ctx, g, &o, &r);
+        if (s == CB_OK) {
+            ++ok;
+            LayoutView v = layout_view(r);
+            std::vector<std::string> problems = layout_problems(r, v);
+            CHECK_MESSAGE(problems.empty(), joined(problems));
+        } else {
+            CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
+            CHECK(r == nullptr);
+            CHECK_FALSE(errmsg(ctx).empty());
+            if (s == CB_ERR_STAGE) ++stage_failed;
+            if (first_failure.empty()) first_failure = errmsg(ctx);
+        }
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+    MESSAGE(kDomains << " random domains until layout: " << ok << " valid layouts, " << stage_failed
+                     << " CB_ERR_STAGE" << (first_failure.empty() ? "" : "; first: " + first_failure));
 }

@@ -157,6 +157,10 @@ MeshFacts mesh_facts(const Domain& d, const TriMesh& m) {
             r.fans.push_back(f);
             ++r.fan_count[std::size_t(v)];
         }
+        // A loop corner has at least one quarter (validate_domain): Eq. 10's 0 below 45
+        // degrees would be a cusp no block can have.
+        if (r.fan_count[std::size_t(v)] == 1 && !(m.vertex_flags[std::size_t(v)] & crossblock::kVertexFeature))
+            r.fans.back().n = std::max(1, r.fans.back().n);
     }
     for (int32_t v = 0; v < nv; ++v) r.vertices_cut += std::max(1, r.fan_count[std::size_t(v)]);
     r.edges = (3 * int64_t(nt) + boundary) / 2;

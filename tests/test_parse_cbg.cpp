@@ -674,12 +674,12 @@ TEST_CASE("corners: n_c is the interior angle in quarter turns, 'c' forces a cor
         CHECK(apex.n == 1);
         CHECK(apex.angle * 180 / kPi == doctest::Approx(130).epsilon(1e-12));
     }
-    SUBCASE("a sharp spike gives n_c = 0, and eaves turning only 10 degrees are smooth") {
+    SUBCASE("a sharp spike gives n_c = 1 (Eq. 10 gives 0), and eaves turning only 10 degrees are smooth") {
         Domain d(std::pmr::new_delete_resource());
         REQUIRE(read_into(d, loop_text(house(160))).ok);
         Found apex = corner_at(d, {1, 1 + std::tan(80 * kPi / 180)});  // 20 degrees
         CHECK(apex.corner);
-        CHECK(apex.n == 0);
+        CHECK(apex.n == 1);
         CHECK_FALSE(corner_at(d, {2, 1}).corner);  // 170 degrees
         CHECK_FALSE(corner_at(d, {0, 1}).corner);
         CHECK(d.corners.size() == 3);

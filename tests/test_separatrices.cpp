@@ -143,11 +143,20 @@ std::string check(const Run& r, const SeparatrixOptions& o = {}) {
     const double scale = loc.scale(), tol = 1e-12 * scale;
     double max_edge = 0;
     for (int32_t t = 0; t < m.triangle_count(); ++t) max_edge = std::max(max_edge, mean_edge(m, t));
-    const double max_segment = (o.step + o.capture) * max_edge * 1.05 + tol;
-    int32_t t_count = 0, spirals = 0;
+    // A step, or a join's or a narrow snap's last stretch.
+    const double max_segment = (o.step + std::max(o.narrow, o.join)) * max_edge * 1.05 + tol;
+    int32_t t_count = 0, spirals = 0, withdrawn = 0, snapped = 0;
     for (std::size_t i = 0; i < s.lines.size(); ++i) {
         const Separatrix& l = s.lines[i];
         const std::string who = "line " + std::to_string(i) + ": ";
+        if (l.end == SeparatrixEnd::withdrawn) {
+            ++withdrawn;
+            if (l.points.size() != 1) return who + "withdrawn, but keeps a path";
+            for (const Separatrix& other : s.lines)
+                if (other.end == SeparatrixEnd::t_junction && other.end_ref == int32_t(i))
+                    return who + "withdrawn, but a trace still stops on it";
+            continue;
+        }
         if (l.points.size() < 2) return who + "fewer than 2 points";
         const Vec2 last = l.points.back();
         for (std::size_t k = 0; k < l.points.size(); ++k) {
@@ -167,12 +176,17 @@ std::string check(const Run& r, const SeparatrixOptions& o = {}) {
                 const Vec2 x = a + l.end_param * (b - a);
                 if (std::hypot(x.x - last.x, x.y - last.y) > tol || l.end_param < 0 || l.end_param > 1)
                     return who + "end_param does not give the landing point";
+                // Shallower landings withdraw the trace.
+                const Vec2 d = last - l.points[l.points.size() - 2], e = b - a;
+                if (std::atan2(std::fabs(cross(d, e)), std::fabs(dot(d, e))) < o.shallow_landing - 1e-9)
+                    return who + "lands at a shallow angle";
                 break;
             }
             case SeparatrixEnd::singularity: {
                 if (l.end_ref < 0 || l.end_ref >= int32_t(f.singularities.size())) return who + "singularity out of range";
                 const auto& c = f.singularities[std::size_t(l.end_ref)].at;
                 if (last.x != c.x || last.y != c.y) return who + "does not end at the singularity";
+                ++snapped;
                 break;
             }
             case SeparatrixEnd::joined: {
@@ -192,9 +206,12 @@ std::string check(const Run& r, const SeparatrixOptions& o = {}) {
                 break;
             }
             case SeparatrixEnd::length_limit: ++spirals; break;
+            case SeparatrixEnd::withdrawn: break;
         }
     }
     if (t_count != s.t_junctions) return "t_junctions count wrong";
+    if (withdrawn != s.withdrawn) return "withdrawn count wrong";
+    if (snapped != s.narrow_snaps) return "narrow_snaps count wrong";
     if (spirals != s.spirals_cut) return "spirals_cut count wrong";
     // Stars: consecutive first directions 2 pi / (k + 4) apart.
     for (std::size_t i = 0; i < s.lines.size();) {
@@ -207,13 +224,14 @@ std::string check(const Run& r, const SeparatrixOptions& o = {}) {
                s.lines[j].source_index == l.source_index;
              ++j) {
             // The first step goes straight along the star direction (a line that stops in its
-            // first step may end off it: captured by a neighbour, or joined at a midpoint).
+            // first step may end off it: snapped to a neighbour, or joined at a midpoint).
             const Separatrix& sj = s.lines[j];
+            dirs.push_back(sj.direction);
+            if (sj.end == SeparatrixEnd::withdrawn) continue;
             const Vec2 d = sj.points[1] - sj.points[0];
             if (sj.points.size() > 2 &&
                 std::fabs(std::remainder(std::atan2(d.y, d.x) - sj.direction, 2 * kPi)) > 1e-6)
                 return "line " + std::to_string(j) + ": first step off its star direction";
-            dirs.push_back(sj.direction);
         }
         if (int32_t(dirs.size()) != k + 4) return "singularity " + std::to_string(l.source_index) + ": wrong star size";
         for (std::size_t a = 0; a < dirs.size(); ++a) {
@@ -360,13 +378,13 @@ TEST_CASE("separatrices: disk has four 3-stars that reach the boundary or each o
     CHECK(r.seps.lines.size() == 12);
     CHECK(r.seps.spirals_cut == 0);
     CHECK(check(r) == "");
-    int counts[5] = {0, 0, 0, 0, 0};
+    int counts[6] = {0, 0, 0, 0, 0, 0};
     for (const Separatrix& l : r.seps.lines) {
         ++counts[int(l.end)];
-        CHECK((l.end == SeparatrixEnd::boundary || l.end == SeparatrixEnd::joined || l.end == SeparatrixEnd::t_junction));
+        CHECK(l.end != SeparatrixEnd::length_limit);
     }
     MESSAGE("disk ends: boundary " << counts[0] << ", singularity " << counts[1] << ", joined " << counts[2]
-                                   << ", t_junction " << counts[3] << ", length_limit " << counts[4] << "; "
+                                   << ", t_junction " << counts[3] << ", length_limit " << counts[4] << ", withdrawn " << counts[5] << "; "
                                    << r.trace_ms << " ms");
 }
 
@@ -377,10 +395,10 @@ TEST_CASE("separatrices: square with a hole has 4 five-stars and the hole's pi c
     CHECK(r.seps.lines.size() == 21);
     CHECK(r.seps.spirals_cut == 0);
     CHECK(check(r) == "");
-    int counts[5] = {0, 0, 0, 0, 0};
+    int counts[6] = {0, 0, 0, 0, 0, 0};
     for (const Separatrix& l : r.seps.lines) ++counts[int(l.end)];
     MESSAGE("square-hole ends: boundary " << counts[0] << ", singularity " << counts[1] << ", joined " << counts[2]
-                                          << ", t_junction " << counts[3] << ", length_limit " << counts[4]);
+                                          << ", t_junction " << counts[3] << ", length_limit " << counts[4] << ", withdrawn " << counts[5]);
 }
 
 TEST_CASE("separatrices: a feature line and graded metric give consistent ends") {
@@ -528,7 +546,7 @@ TEST_CASE("separatrices: a step that cannot advance is an internal failure") {
     CHECK(threw);
 }
 
-TEST_CASE("separatrices: other step and capture options stay consistent") {
+TEST_CASE("separatrices: other step, narrow and join options stay consistent") {
     cbtest::Rng rng(77001);
     int32_t runs = 0, bad = 0, spirals = 0, threw = 0;
     std::string first;
@@ -539,7 +557,8 @@ TEST_CASE("separatrices: other step and capture options stay consistent") {
         for (double step : {0.1, 0.6}) {
             SeparatrixOptions o;
             o.step = step;
-            o.capture = step < 0.5 ? 0.3 : 0.8;
+            o.narrow = step < 0.5 ? 1.0 : 2.0;
+            o.join = step < 0.5 ? 0.6 : 1.5;
             Run r;
             try {
                 run(r, text, o);

@@ -1,7 +1,7 @@
 /*
  * decompose.c - crossblock from C, start to finish: load a geometry file, decompose it,
- * print what was found (corners, the cross-field's singularities) and the JSON report. Read this first; the header crossblock.h is
- * the manual for each call.
+ * print what was found (corners, the cross-field's singularities, the blocks of the layout)
+ * and the JSON report. Read this first; the header crossblock.h is the manual for each call.
  *
  *   cc -std=c99 decompose.c $(pkg-config --cflags --libs crossblock) -o decompose
  *   ./decompose [FILE]     FILE: .cbg (format v1) or .poly; default examples/geometries/naca0012.cbg
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     cb_options options;
     int32_t loops = 0, features = 0, corners = 0, samples = 0, i;
     int32_t singularities = 0, field_corners = 0, chi = 0, n_vertices = 0, n_triangles = 0;
+    int32_t nodes = 0, arcs = 0, blocks = 0, separatrices = 0, t_junctions = 0;
     double area = 0, size = 0;
     const char* json = NULL;
     cb_status status;
@@ -62,11 +63,12 @@ int main(int argc, char** argv) {
                (int)vertex, angle, (int)n_c);
     }
 
-    /* The pipeline, up to options.until. This example stops after the cross-field: the
-       later stages (layout, divisions, quad mesh) come in later versions, and asking for
-       one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED. */
+    /* The pipeline, up to options.until. This example stops after the block layout: the
+       later stages (divisions, quad mesh) come in later versions, and asking for one a
+       version does not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all
+       four-sided blocks is CB_ERR_STAGE, never a result. */
     cb_options_init(&options, sizeof options);
-    options.until = CB_STAGE_FIELD;
+    options.until = CB_STAGE_LAYOUT;
     status = cb_decompose(ctx, g, &options, &r);
     if (status != CB_OK) {
         fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
@@ -75,8 +77,8 @@ int main(int argc, char** argv) {
     }
 
     /* The triangulation, and the cross-field on it: a cross per vertex, singular triangles
-       (k = valence - 4: -1 is a 3-valent node of the future block layout, +1 a 5-valent
-       one) and the boundary fans where separatrices will start. */
+       (k = valence - 4: -1 is a 3-valent node of the block layout, +1 a 5-valent one) and
+       the boundary fans where separatrices start. */
     cb_result_triangles(r, NULL, &n_vertices, NULL, &n_triangles);
     cb_result_field_counts(r, &singularities, &field_corners, &chi);
     printf("  triangulation: %d vertices, %d triangles\n", (int)n_vertices, (int)n_triangles);
@@ -88,6 +90,24 @@ int main(int argc, char** argv) {
         cb_result_singularity(r, i, &k, &x, &y, NULL, &triangle);
         printf("  singularity %d: k = %+d (%d-valent) at (%.4f, %.4f), triangle %d\n", (int)i,
                (int)k, (int)(k + 4), x, y, (int)triangle);
+    }
+
+    /* The layout: nodes (singular points, corners, where separatrices end) joined by arcs,
+       and the blocks they bound, each with four corner nodes, counter-clockwise. */
+    cb_result_layout_counts(r, &nodes, &arcs, &blocks, &separatrices, &t_junctions);
+    printf("  layout: %d blocks, %d nodes, %d arcs, %d separatrices (%d T-junctions)\n", (int)blocks,
+           (int)nodes, (int)arcs, (int)separatrices, (int)t_junctions);
+    for (i = 0; i < blocks; ++i) {
+        int32_t corners[4], c;
+        double area;
+        cb_result_block(r, i, corners, &area);
+        printf("  block %d: area %.4g, corners", (int)i, area);
+        for (c = 0; c < 4; ++c) {
+            double x, y;
+            cb_result_layout_node(r, corners[c], NULL, &x, &y, NULL, NULL);
+            printf(" (%.3f, %.3f)", x, y);
+        }
+        printf("\n");
     }
 
     /* The JSON report (keys are added, never renamed), NUL-terminated, in the arena. */

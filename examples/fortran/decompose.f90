@@ -1,6 +1,7 @@
 ! decompose.f90 - crossblock from Fortran, start to finish: load a geometry file, decompose
-! it, print what was found (corners, the cross-field's singularities) and the JSON report. Read this first; include/crossblock.f90
-! explains the module, include/crossblock.h each call.
+! it, print what was found (corners, the cross-field's singularities, the blocks of the
+! layout) and the JSON report. Read this first; include/crossblock.f90 explains the module,
+! include/crossblock.h each call.
 !
 !   gfortran -c crossblock.f90                       ! the module, once, with your compiler
 !   gfortran decompose.f90 crossblock.o $(pkg-config --libs crossblock) -o decompose
@@ -27,6 +28,8 @@ program decompose
   real(c_double) :: x, y
   integer :: ierr, loops, features, corners, samples, i, loop, vertex, n_c
   integer :: singularities, field_corners, chi, k, triangle
+  integer :: nodes, arcs, blocks, separatrices, t_junctions, block_corners(4), c
+  real(c_double) :: cx(4), cy(4)
 
   path = "examples/geometries/naca0012.cbg"
   if (command_argument_count() >= 1) call get_command_argument(1, path)
@@ -68,18 +71,19 @@ program decompose
         ", ", angle, " degrees, n_c = ", n_c
   end do
 
-  ! The pipeline, up to until= (default: every stage). This example stops after the
-  ! cross-field: the later stages (layout, divisions, quad mesh) come in later versions, and
-  ! asking for one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED.
-  call cbf_decompose(ctx, g, r, until=CB_STAGE_FIELD, ierr=ierr)
+  ! The pipeline, up to until= (default: every stage). This example stops after the block
+  ! layout: the later stages (divisions, quad mesh) come in later versions, and asking for
+  ! one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all
+  ! four-sided blocks is CB_ERR_STAGE, never a result.
+  call cbf_decompose(ctx, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
   if (ierr /= CB_OK) then
     write (error_unit, '(a)') cbf_context_errmsg(ctx)
     if (ierr == CB_ERR_NOMEM) stop 4
     stop 3
   end if
 
-  ! The cross-field: singular triangles (k = valence - 4: -1 is a 3-valent node of the future
-  ! block layout, +1 a 5-valent one) and the boundary fans where separatrices will start.
+  ! The cross-field: singular triangles (k = valence - 4: -1 is a 3-valent node of the block
+  ! layout, +1 a 5-valent one) and the boundary fans where separatrices start.
   ! Numbers are 1-based here too: singularity 1 is the first, and its triangle is a column
   ! of the triangles array of cbf_result_triangles (C's 0-based index + 1).
   call cbf_result_field_counts(r, singularities, field_corners, chi)
@@ -89,6 +93,21 @@ program decompose
     call cbf_result_singularity(r, i, k, x, y, triangle=triangle)
     write (*, '(a,i0,a,sp,i0,ss,a,i0,a,g0.4,a,g0.4,a,i0)') "  singularity ", i, ": k = ", k, " (", k + 4, &
         "-valent) at (", x, ", ", y, "), triangle ", triangle
+  end do
+
+  ! The layout: nodes (singular points, corners, where separatrices end) joined by arcs, and
+  ! the blocks they bound, each with four corner nodes (1-based node numbers), counter-clockwise.
+  ! (f7.3 rather than f0.3: Fortran 2008's f0.d leaves out the zero before the point.)
+  call cbf_result_layout_counts(r, nodes, arcs, blocks, separatrices, t_junctions)
+  write (*, '(a,i0,a,i0,a,i0,a,i0,a,i0,a)') "  layout: ", blocks, " blocks, ", nodes, " nodes, ", arcs, &
+      " arcs, ", separatrices, " separatrices (", t_junctions, " T-junctions)"
+  do i = 1, blocks
+    call cbf_result_block(r, i, block_corners, area)
+    do c = 1, 4
+      call cbf_result_layout_node(r, block_corners(c), x=cx(c), y=cy(c))
+    end do
+    write (*, '(a,i0,a,g0.4,a,4(a,f7.3,a,f7.3,a))') "  block ", i, ": area ", area, ", corners", &
+        (" (", cx(c), ", ", cy(c), ")", c = 1, 4)
   end do
 
   ! The JSON report (keys are added, never renamed), as a string of its own length.

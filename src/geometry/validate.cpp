@@ -471,7 +471,9 @@ private:
             for (std::size_t i = 0; i < n; ++i) {
                 double angle = interior_angle_at(l.points[(i + n - 1) % n], l.points[i],
                                                  l.points[(i + 1) % n]);
-                int32_t nc = int32_t(std::lround(angle / (kPi / 2)));
+                // Eq. 10, but at least one quarter: below 45 degrees it gives 0, a cusp no
+                // four-sided block can have; one quarter makes it an acute block corner.
+                int32_t nc = std::max<int32_t>(1, int32_t(std::lround(angle / (kPi / 2))));
                 if (std::fabs(angle - kPi) > std::fabs(sharpest_angle - kPi)) {
                     sharpest_angle = angle;
                     sharpest = i;

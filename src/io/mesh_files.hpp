@@ -5,6 +5,7 @@
 
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
+#include "layout/layout.hpp"
 #include "mesh/trimesh.hpp"
 
 namespace crossblock {
@@ -17,5 +18,12 @@ void write_trimesh_msh(const Domain& domain, const TriMesh& mesh, std::pmr::stri
 // field (not null) also point data "cross" (vector) and "distance", cell data "singularity_index".
 void write_trimesh_vtk(const Domain& domain, const TriMesh& mesh, const CrossField* field,
                        std::pmr::string& out);
+
+// Legacy VTK unstructured grid of the block layout, z = 0: the points are the arcs' polylines,
+// arc by arc; a VTK_POLY_LINE cell per arc, then a VTK_VERTEX cell per node (on the first or
+// last point of an arc at it; a node no arc touches, which a valid layout has not, gets a
+// point of its own after the arcs'). Cell data "arc_kind" (ArcKind) and "arc_ref" (loop,
+// feature or separatrix), both -1 on node cells, and "node_kind" (NodeKind), -1 on arc cells.
+void write_layout_vtk(const Domain& domain, const Layout& layout, std::pmr::string& out);
 
 }  // namespace crossblock

@@ -1,6 +1,7 @@
 // The JSON report of a run (design §7).
 #include "io/report.hpp"
 
+#include "core/constants.hpp"
 #include "core/version.hpp"
 #include "io/json.hpp"
 #include "mesh/quality.hpp"
@@ -43,6 +44,29 @@ void write_field(const TriMesh& m, const CrossField& f, JsonWriter& json) {
     json.end_object();
 }
 
+// Design §7's "layout" object, then what a reader needs to judge the layout: its graph's
+// size, the traces that were withdrawn or snapped, the arcs merging removed, the repairs of
+// faces that were no blocks (layout/move_corners.hpp), the worst corner.
+void write_layout(const Layout& l, JsonWriter& json) {
+    const Separatrices& s = l.separatrices;
+    json.begin_object("layout");
+    // A withdrawn trace runs along a boundary and is no arc: not a separatrix of the layout.
+    json.integer("separatrices", int64_t(s.lines.size()) - s.withdrawn);
+    json.integer("blocks", int64_t(l.blocks.size()));
+    json.integer("t_junctions", s.t_junctions);
+    json.integer("spirals_cut", s.spirals_cut);
+    json.boolean("blocks_valid", l.blocks_valid);
+    json.integer("nodes", int64_t(l.nodes.size()));
+    json.integer("arcs", int64_t(l.arcs.size()));
+    json.integer("withdrawn", s.withdrawn);
+    json.integer("narrow_snaps", s.narrow_snaps);
+    json.integer("merged_arcs", l.merged_arcs);
+    json.integer("repair_merges", l.repair_merges);
+    json.integer("moved_corners", l.moved_corners);
+    json.number("min_corner_angle_deg", l.min_corner_angle * 180 / kPi);
+    json.end_object();
+}
+
 }  // namespace
 
 void write_report(const RunSummary& run, std::pmr::string& out) {
@@ -78,11 +102,13 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     }
 
     if (run.field) write_field(*run.trimesh, *run.field, json);
+    if (run.layout) write_layout(*run.layout, json);
 
     json.begin_object("timings_ms");
     json.number("parse", d.parse_ms);
     if (run.trimesh) json.number("triangulate", run.triangulate_ms);
     if (run.field) json.number("field", run.field_ms);
+    if (run.layout) json.number("layout", run.layout_ms);
     json.number("total", run.total_ms);
     json.end_object();
 

@@ -7,6 +7,7 @@
 
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
+#include "layout/layout.hpp"
 #include "mesh/trimesh.hpp"
 
 namespace crossblock {
@@ -22,6 +23,8 @@ struct RunSummary {
     double triangulate_ms = 0;
     const CrossField* field = nullptr;         // from the field stage on
     double field_ms = 0;
+    const Layout* layout = nullptr;            // from the layout stage on
+    double layout_ms = 0;
 };
 
 void write_report(const RunSummary& run, std::pmr::string& out);

@@ -188,6 +188,103 @@ void draw_field_corners(std::pmr::string& out, const Frame& f, const TriMesh& m,
     }
 }
 
+// A light colour of its own for block i: hues a golden angle apart never repeat, and any
+// few consecutive blocks (often neighbours) get far-apart hues.
+void block_colour(int32_t i, char (&hex)[8]) {
+    double h = std::fmod(137.50776405003785 * i, 360.0) / 60.0;  // sector of the colour wheel
+    double s = 0.65, l = 0.82;
+    double c = (1 - std::fabs(2 * l - 1)) * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = l - c / 2;
+    double rgb[3] = {0, 0, 0};
+    int sector = int(h) % 6;
+    const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+    const double parts[3] = {c, x, 0};
+    for (int k = 0; k < 3; ++k) rgb[k] = parts[order[sector][k]];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", int(std::lround((rgb[0] + m) * 255)),
+                  int(std::lround((rgb[1] + m) * 255)), int(std::lround((rgb[2] + m) * 255)));
+}
+
+// The arc's points in the direction a block entry (2 * arc + reversed) runs it, the last left
+// out: it is the next entry's first.
+void block_entry_points(std::pmr::string& out, const Frame& f, const Layout& l, int32_t entry) {
+    const LayoutArc& a = l.arcs[std::size_t(entry >> 1)];
+    bool reversed = (entry & 1) != 0;
+    char buffer[48];
+    for (int32_t k = 0; k + 1 < a.count; ++k) {
+        Vec2 p = l.points[std::size_t(a.first + (reversed ? a.count - 1 - k : k))];
+        std::snprintf(buffer, sizeof buffer, "%.2f,%.2f ", f.x(p), f.y(p));
+        out += buffer;
+    }
+}
+
+void draw_blocks(std::pmr::string& out, const Frame& f, const Layout& l) {
+    char buffer[160];
+    for (std::size_t b = 0; b < l.blocks.size(); ++b) {
+        const LayoutBlock& block = l.blocks[b];
+        char colour[8];
+        block_colour(int32_t(b), colour);
+        out += "<polygon fill=\"";
+        out += colour;
+        out += "\" stroke=\"none\" points=\"";
+        for (int32_t e = 0; e < block.count; ++e)
+            block_entry_points(out, f, l, l.block_arcs[std::size_t(block.first + e)]);
+        if (out.back() == ' ') out.pop_back();
+        std::snprintf(buffer, sizeof buffer, "\"><title>block %zu, area %.6g, corners %d %d %d %d</title></polygon>\n",
+                      b, block.area, int(block.corners[0]), int(block.corners[1]), int(block.corners[2]),
+                      int(block.corners[3]));
+        out += buffer;
+    }
+}
+
+// The arcs inside the domain (interior) or on its loops and features, as one path: a subpath per arc.
+void draw_arcs(std::pmr::string& out, const Frame& f, const Layout& l, bool interior, const char* colour,
+               const char* width) {
+    out += "<path fill=\"none\" stroke=\"";
+    out += colour;
+    out += "\" stroke-width=\"";
+    out += width;
+    out += "\" stroke-linejoin=\"round\" d=\"";
+    for (const LayoutArc& a : l.arcs) {
+        bool inside = a.kind != ArcKind::boundary && a.kind != ArcKind::feature;
+        if (inside != interior) continue;
+        for (int32_t k = 0; k < a.count; ++k) {
+            Vec2 p = l.points[std::size_t(a.first + k)];
+            put(out, k == 0 ? "M%.2f %.2f" : "L%.2f %.2f", f.x(p), f.y(p));
+        }
+    }
+    out += "\"/>\n";
+}
+
+void draw_layout_nodes(std::pmr::string& out, const Frame& f, const CrossField& field, const Layout& l) {
+    char buffer[256];
+    for (std::size_t i = 0; i < l.nodes.size(); ++i) {
+        const LayoutNode& n = l.nodes[i];
+        double x = f.x(n.at), y = f.y(n.at);
+        if (n.kind == NodeKind::singularity) {
+            int32_t k = field.singularities[std::size_t(n.ref)].k;
+            std::snprintf(buffer, sizeof buffer,
+                          "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5\" fill=\"%s\" stroke=\"white\" "
+                          "stroke-width=\"1\"><title>node %zu: singularity %d, k=%d</title></circle>\n",
+                          x, y, singularity_colour(k), i, int(n.ref), int(k));
+        } else if (n.kind == NodeKind::corner) {
+            int32_t nc = field.corners[std::size_t(n.ref)].n;
+            std::snprintf(buffer, sizeof buffer,
+                          "<rect x=\"%.2f\" y=\"%.2f\" width=\"6\" height=\"6\" fill=\"%s\"><title>node %zu: "
+                          "corner %d, n_c=%d</title></rect>\n",
+                          x - 3, y - 3, corner_colour(nc), i, int(n.ref), int(nc));
+        } else {
+            // Landings and T-junctions, and whatever else the layout puts inside a side.
+            const char* what = n.kind == NodeKind::landing      ? "landing of separatrix"
+                               : n.kind == NodeKind::t_junction ? "T-junction of separatrix"
+                                                                : "node, ref";
+            std::snprintf(buffer, sizeof buffer,
+                          "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"white\" stroke=\"#1a1a1a\" "
+                          "stroke-width=\"1\"><title>node %zu: %s %d</title></circle>\n",
+                          x, y, i, what, int(n.ref));
+        }
+        out += buffer;
+    }
+}
+
 }  // namespace
 
 void write_geometry_svg(const Domain& d, std::pmr::string& out) {
@@ -217,6 +314,17 @@ void write_field_svg(const Domain& d, const TriMesh& m, const CrossField& field,
     draw_crosses(out, f, m, field);
     draw_field_corners(out, f, m, field);
     draw_singularities(out, f, field);
+    out += "</svg>\n";
+}
+
+void write_layout_svg(const Domain& d, const TriMesh&, const CrossField& field, const Layout& l,
+                      std::pmr::string& out) {
+    Frame f(d);
+    open_picture(out, f, "layout", d);
+    draw_blocks(out, f, l);
+    draw_arcs(out, f, l, true, "#404040", "1.2");
+    draw_arcs(out, f, l, false, "#000000", "2.5");
+    draw_layout_nodes(out, f, field, l);
     out += "</svg>\n";
 }
 

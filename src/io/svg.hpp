@@ -5,6 +5,7 @@
 
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
+#include "layout/layout.hpp"
 #include "mesh/trimesh.hpp"
 
 namespace crossblock {
@@ -21,5 +22,12 @@ void write_trimesh_svg(const Domain& domain, const TriMesh& mesh, std::pmr::stri
 constexpr int32_t kFieldSvgMaxCrosses = 6000;
 void write_field_svg(const Domain& domain, const TriMesh& mesh, const CrossField& field,
                      std::pmr::string& out);
+
+// The block layout: each block a <polygon> of its own light colour (golden-angle hues, so
+// neighbours differ), interior arcs as thin dark lines, loops and features black and
+// thicker, singular points as dots (k = -1 blue, +1 red), field corners as squares coloured
+// by n_c, T-junctions and landing points as small white circles.
+void write_layout_svg(const Domain& domain, const TriMesh& mesh, const CrossField& field, const Layout& layout,
+                      std::pmr::string& out);
 
 }  // namespace crossblock

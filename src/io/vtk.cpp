@@ -1,5 +1,6 @@
 // Legacy VTK writer ("VTK File Formats", simple legacy format): an unstructured grid with cell and point data.
 #include <cmath>
+#include <vector>
 
 #include "io/mesh_files.hpp"
 #include "io/text.hpp"
@@ -38,15 +39,29 @@ void write_field_data(const TriMesh& m, const CrossField& f, std::pmr::string& o
     }
 }
 
+// The title line: at most 256 characters, so the name is cut and its line breaks blanked.
+void write_title(const char* what, const Domain& d, std::pmr::string& out) {
+    out += "# vtk DataFile Version 3.0\n";
+    out += what;
+    for (std::size_t i = 0; i < d.name.size() && i < 200; ++i)
+        out += d.name[i] == '\n' || d.name[i] == '\r' ? ' ' : d.name[i];
+}
+
+void write_int_cell_data(const char* name, const std::pmr::vector<int32_t>& values, std::pmr::string& out) {
+    out += "SCALARS ";
+    out += name;
+    out += " int 1\nLOOKUP_TABLE default\n";
+    for (int32_t v : values) {
+        append_integer(out, v);
+        out += '\n';
+    }
+}
+
 }  // namespace
 
 void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* field, std::pmr::string& out) {
     int64_t n = m.vertex_count(), t = m.triangle_count();
-    out += field ? "# vtk DataFile Version 3.0\ncrossblock cross-field of "
-                 : "# vtk DataFile Version 3.0\ncrossblock triangulation of ";
-    // The title is one line of at most 256 characters.
-    for (std::size_t i = 0; i < d.name.size() && i < 200; ++i)
-        out += d.name[i] == '\n' || d.name[i] == '\r' ? ' ' : d.name[i];
+    write_title(field ? "crossblock cross-field of " : "crossblock triangulation of ", d, out);
     out += "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
     append_integer(out, n);
     out += " double\n";
@@ -76,6 +91,77 @@ void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* fiel
         out += '\n';
     }
     if (field) write_field_data(m, *field, out);
+}
+
+void write_layout_vtk(const Domain& d, const Layout& l, std::pmr::string& out) {
+    std::pmr::memory_resource* m = out.get_allocator().resource();
+    int64_t arcs = int64_t(l.arcs.size()), nodes = int64_t(l.nodes.size());
+    // Each node's point: an end of an arc at it (the polylines start and end on their nodes).
+    std::pmr::vector<int64_t> node_point(std::size_t(nodes), -1, m);
+    int64_t n_points = 0;
+    for (const LayoutArc& a : l.arcs) {
+        if (a.count > 0) {
+            if (node_point[std::size_t(a.from)] < 0) node_point[std::size_t(a.from)] = n_points;
+            if (node_point[std::size_t(a.to)] < 0) node_point[std::size_t(a.to)] = n_points + a.count - 1;
+        }
+        n_points += a.count;
+    }
+    int64_t lone = 0;
+    for (int64_t& p : node_point)
+        if (p < 0) p = n_points + lone++;
+
+    write_title("crossblock layout of ", d, out);
+    out += "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
+    append_integer(out, n_points + lone);
+    out += " double\n";
+    for (const LayoutArc& a : l.arcs)
+        for (int32_t k = 0; k < a.count; ++k) {
+            Vec2 p = l.points[std::size_t(a.first + k)];
+            append_planar_point(out, p.x, p.y);
+        }
+    for (std::size_t i = 0; i < l.nodes.size(); ++i)
+        if (node_point[i] >= n_points) append_planar_point(out, l.nodes[i].at.x, l.nodes[i].at.y);
+
+    out += "CELLS ";
+    append_integer(out, arcs + nodes);
+    out += ' ';
+    append_integer(out, n_points + arcs + 2 * nodes);  // each cell: its size, then its points
+    out += '\n';
+    int64_t at = 0;
+    for (const LayoutArc& a : l.arcs) {
+        append_integer(out, a.count);
+        for (int32_t k = 0; k < a.count; ++k) {
+            out += ' ';
+            append_integer(out, at++);
+        }
+        out += '\n';
+    }
+    for (int64_t p : node_point) {
+        out += "1 ";
+        append_integer(out, p);
+        out += '\n';
+    }
+    out += "CELL_TYPES ";
+    append_integer(out, arcs + nodes);
+    out += '\n';
+    for (int64_t i = 0; i < arcs; ++i) out += "4\n";   // VTK_POLY_LINE
+    for (int64_t i = 0; i < nodes; ++i) out += "1\n";  // VTK_VERTEX
+
+    out += "CELL_DATA ";
+    append_integer(out, arcs + nodes);
+    out += '\n';
+    std::pmr::vector<int32_t> values(m);
+    values.reserve(std::size_t(arcs + nodes));
+    for (const LayoutArc& a : l.arcs) values.push_back(int32_t(a.kind));
+    values.resize(std::size_t(arcs + nodes), -1);
+    write_int_cell_data("arc_kind", values, out);
+    values.clear();
+    for (const LayoutArc& a : l.arcs) values.push_back(a.ref);
+    values.resize(std::size_t(arcs + nodes), -1);
+    write_int_cell_data("arc_ref", values, out);
+    values.assign(std::size_t(arcs), -1);
+    for (const LayoutNode& n : l.nodes) values.push_back(int32_t(n.kind));
+    write_int_cell_data("node_kind", values, out);
 }
 
 }  // namespace crossblock

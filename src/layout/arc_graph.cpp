@@ -105,6 +105,7 @@ private:
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
             const int32_t n = int32_t(l.points.size());
+            if (l.end == SeparatrixEnd::withdrawn) continue;
             if (n < 2) fail(Status::stage, {}, "layout: separatrix %d has %d points", s, n);
             if (l.source == SeparatrixSource::corner &&
                 (l.source_index < 0 || l.source_index >= int32_t(field_.corners.size())))
@@ -138,6 +139,8 @@ private:
                     fail(Status::stage, {}, "layout: separatrix %d stops on segment %d of separatrix %d, which does not exist",
                          s, l.end_segment, l.end_ref);
                 break;
+            case SeparatrixEnd::withdrawn:
+                break;
             case SeparatrixEnd::length_limit:
                 fail(Status::stage, {},
                      "layout: separatrix %d was cut at the length limit (a spiral): it ends nowhere, so the layout has no blocks there",
@@ -163,6 +166,7 @@ private:
         std::pmr::vector<int32_t> node_of(field_.singularities.size(), -1, memory_);
         std::pmr::vector<uint8_t> used(field_.singularities.size(), 0, memory_);
         for (int32_t s = 0; s < line_count(); ++s) {
+            if (line(s).end == SeparatrixEnd::withdrawn) continue;
             if (line(s).source == SeparatrixSource::singularity) used[std::size_t(line(s).source_index)] = 1;
             if (line(s).end == SeparatrixEnd::singularity) used[std::size_t(line(s).end_ref)] = 1;
         }
@@ -173,6 +177,7 @@ private:
         }
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
+            if (l.end == SeparatrixEnd::withdrawn) continue;
             if (l.source == SeparatrixSource::singularity)
                 start_node_[std::size_t(s)] = node_of[std::size_t(l.source_index)];
             start_at_[std::size_t(s)] = layout_.nodes[std::size_t(start_node_[std::size_t(s)])].at;
@@ -229,6 +234,10 @@ private:
     void resolve_end(int32_t s) {
         uint8_t& state = end_state_[std::size_t(s)];
         if (state == 2) return;
+        if (line(s).end == SeparatrixEnd::withdrawn) {
+            state = 2;
+            return;
+        }
         if (state == 1) fail(Status::stage, {}, "layout: separatrices stop on each other in a circle (at separatrix %d)", s);
         state = 1;
         const Separatrix& l = line(s);
@@ -394,6 +403,7 @@ private:
 
     void separatrix_arcs(int32_t s) {
         const Separatrix& l = line(s);
+        if (l.end == SeparatrixEnd::withdrawn) return;
         if (l.end == SeparatrixEnd::joined && l.end_ref < s) return;  // its partner made the arc
         line_stations(s, stations_);
         if (l.end == SeparatrixEnd::joined) {

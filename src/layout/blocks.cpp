@@ -1,6 +1,7 @@
 // Blocks from the faces of the arc graph (paper §5, §7): validity (four corners, simply connected, covering the domain) and the LayoutBlock records.
 #include "layout/blocks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/failure.hpp"
@@ -38,7 +39,7 @@ void fill_blocks(Layout& layout, const FaceSet& faces) {
         const int32_t m = faces.size(c);
         int32_t at[4] = {0, 0, 0, 0}, k = 0;
         for (int32_t i = 0; i < m && k < 4; ++i)
-            if (quarter_turns(face_angle(layout, faces.at(c, (i + m - 1) % m), faces.at(c, i))) == 1) at[k++] = i;
+            if (layout.sector_quarters[std::size_t(faces.at(c, i))] == 1) at[k++] = i;
         int32_t lowest = 0;
         for (int32_t s = 1; s < 4; ++s)
             if (half_edge_origin(layout, faces.at(c, at[s])) < half_edge_origin(layout, faces.at(c, at[lowest])))
@@ -54,6 +55,13 @@ void fill_blocks(Layout& layout, const FaceSet& faces) {
             b.side_start[s] = (pos - start + m) % m;
         }
         b.side_start[4] = m;
+        for (int32_t s = 0; s < 4; ++s) {
+            const int32_t pos = b.side_start[s];
+            const double angle = face_angle(layout, layout.block_arcs[std::size_t(b.first + (pos + m - 1) % m)],
+                                            layout.block_arcs[std::size_t(b.first + pos)]);
+            if (layout.blocks.empty() && s == 0) layout.min_corner_angle = angle;
+            layout.min_corner_angle = std::min(layout.min_corner_angle, angle);
+        }
         b.area = faces.area[std::size_t(c)];
         layout.blocks.push_back(b);
     }

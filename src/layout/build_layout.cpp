@@ -6,6 +6,8 @@
 #include "layout/arc_graph.hpp"
 #include "layout/blocks.hpp"
 #include "layout/faces.hpp"
+#include "layout/sectors.hpp"
+#include "layout/move_corners.hpp"
 #include "layout/super_blocks.hpp"
 
 namespace crossblock {
@@ -16,8 +18,18 @@ Layout build_layout(const Domain& domain, const TriMesh& mesh, const CrossField&
     layout.separatrices.lines = std::move(separatrices.lines);
     layout.separatrices.spirals_cut = separatrices.spirals_cut;
     layout.separatrices.t_junctions = separatrices.t_junctions;
+    layout.separatrices.withdrawn = separatrices.withdrawn;
+    layout.separatrices.narrow_snaps = separatrices.narrow_snaps;
 
     build_arc_graph(domain, mesh, field, layout, memory);
+    assign_sector_quarters(field, layout, memory);
+    // Faces that are no blocks: first pairs that make one together, then corners moved.
+    {
+        std::pmr::vector<uint8_t> arc_alive(layout.arcs.size(), 1, memory), node_alive(layout.nodes.size(), 1, memory);
+        layout.repair_merges = merge_super_blocks(layout, arc_alive, node_alive, memory, true);
+        compact_layout(layout, arc_alive, node_alive, memory);
+    }
+    layout.moved_corners = move_corners(layout, memory);
     std::pmr::vector<uint8_t> arc_alive(layout.arcs.size(), 1, memory), node_alive(layout.nodes.size(), 1, memory);
     {
         FaceSet faces = build_faces(layout, arc_alive, memory);

@@ -69,7 +69,13 @@ double face_angle(const Layout& layout, int32_t h_in, int32_t h_out) {
     return a;
 }
 
-int32_t quarter_turns(double angle) { return int32_t(std::lround(angle / (kPi / 2))); }
+double sector_angle(const Layout& layout, int32_t h, int32_t g) {
+    if (g == h) return 2 * kPi;
+    double a = leaving_angle(layout, g, 1) - leaving_angle(layout, h, 1);
+    while (a <= 0) a += 2 * kPi;
+    while (a > 2 * kPi) a -= 2 * kPi;
+    return a;
+}
 
 double cycle_area(const Layout& layout, const int32_t* halves, int32_t count) {
     if (count == 0) return 0;
@@ -87,7 +93,8 @@ void count_turns(const Layout& layout, const int32_t* halves, int32_t count, int
     corners = 0;
     bad = 0;
     for (int32_t i = 0; i < count; ++i) {
-        int32_t q = quarter_turns(face_angle(layout, halves[(i + count - 1) % count], halves[i]));
+        // The face turns at the origin of halves[i] through the sector from it to the twin of the one before.
+        int32_t q = layout.sector_quarters[std::size_t(halves[i])];
         if (q == 1)
             ++corners;
         else if (q != 2)
@@ -125,24 +132,22 @@ Vec2 point_inside(const Layout& layout, const int32_t* halves, int32_t count, st
     return {(xs[widest] + xs[widest + 1]) / 2, y};
 }
 
-FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
-                    std::pmr::memory_resource* memory) {
-    FaceSet f(memory);
-    const int32_t arcs = int32_t(layout.arcs.size());
-    const int32_t halves = 2 * arcs;
+Rotation build_rotation(const Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
+                        std::pmr::memory_resource* memory) {
+    Rotation r(memory);
+    const int32_t halves = 2 * int32_t(layout.arcs.size());
     const std::size_t nodes = layout.nodes.size();
     auto alive = [&](int32_t a) { return arc_alive.empty() || arc_alive[std::size_t(a)] != 0; };
-
-    // Outgoing half-edges round each node, counter-clockwise from the -x direction.
-    std::pmr::vector<int32_t> start(nodes + 1, 0, memory), out(memory), position(std::size_t(halves), -1, memory);
+    r.start.assign(nodes + 1, 0);
+    r.position.assign(std::size_t(halves), -1);
     for (int32_t h = 0; h < halves; ++h)
-        if (alive(half_edge_arc(h))) ++start[std::size_t(half_edge_origin(layout, h)) + 1];
-    for (std::size_t v = 0; v < nodes; ++v) start[v + 1] += start[v];
-    out.assign(std::size_t(start[nodes]), -1);
+        if (alive(half_edge_arc(h))) ++r.start[std::size_t(half_edge_origin(layout, h)) + 1];
+    for (std::size_t v = 0; v < nodes; ++v) r.start[v + 1] += r.start[v];
+    r.out.assign(std::size_t(r.start[nodes]), -1);
     {
-        std::pmr::vector<int32_t> fill(start.begin(), start.end() - 1, memory);
+        std::pmr::vector<int32_t> fill(r.start.begin(), r.start.end() - 1, memory);
         for (int32_t h = 0; h < halves; ++h)
-            if (alive(half_edge_arc(h))) out[std::size_t(fill[std::size_t(half_edge_origin(layout, h))]++)] = h;
+            if (alive(half_edge_arc(h))) r.out[std::size_t(fill[std::size_t(half_edge_origin(layout, h))]++)] = h;
     }
     struct Key {
         double first, second;
@@ -151,8 +156,8 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
     std::pmr::vector<Key> keys(memory);
     for (std::size_t v = 0; v < nodes; ++v) {
         keys.clear();
-        for (int32_t i = start[v]; i < start[v + 1]; ++i) {
-            int32_t h = out[std::size_t(i)];
+        for (int32_t i = r.start[v]; i < r.start[v + 1]; ++i) {
+            int32_t h = r.out[std::size_t(i)];
             keys.push_back({leaving_angle(layout, h, 1), leaving_angle(layout, h, 2), h});
         }
         std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
@@ -161,10 +166,20 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
             return a.h < b.h;
         });
         for (std::size_t i = 0; i < keys.size(); ++i) {
-            out[std::size_t(start[v]) + i] = keys[i].h;
-            position[std::size_t(keys[i].h)] = int32_t(i);
+            r.out[std::size_t(r.start[v]) + i] = keys[i].h;
+            r.position[std::size_t(keys[i].h)] = int32_t(i);
         }
     }
+    return r;
+}
+
+FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
+                    std::pmr::memory_resource* memory) {
+    FaceSet f(memory);
+    const int32_t arcs = int32_t(layout.arcs.size());
+    const int32_t halves = 2 * arcs;
+    auto alive = [&](int32_t a) { return arc_alive.empty() || arc_alive[std::size_t(a)] != 0; };
+    const Rotation r = build_rotation(layout, arc_alive, memory);
 
     // The face on the left of h continues with the outgoing half-edge just before h's twin
     // in counter-clockwise order: the sharpest left turn.
@@ -172,10 +187,9 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
     f.face_of.assign(std::size_t(halves), -1);
     for (int32_t h = 0; h < halves; ++h) {
         if (!alive(half_edge_arc(h))) continue;
-        std::size_t v = std::size_t(half_edge_target(layout, h));
-        int32_t deg = start[v + 1] - start[v];
-        int32_t p = position[std::size_t(h ^ 1)];
-        f.next[std::size_t(h)] = out[std::size_t(start[v] + (p + deg - 1) % deg)];
+        const int32_t v = half_edge_target(layout, h);
+        const int32_t deg = r.degree(v);
+        f.next[std::size_t(h)] = r.at(v, (r.position[std::size_t(h ^ 1)] + deg - 1) % deg);
     }
     f.cycle_start.push_back(0);
     for (int32_t h = 0; h < halves; ++h) {

@@ -21,8 +21,20 @@ Vec2 half_edge_point(const Layout& layout, int32_t h, int32_t i);  // i-th point
 // Interior angle of a face at the node between incoming half-edge h_in and outgoing h_out,
 // measured inside the face (on the left), in (0, 2 pi].
 double face_angle(const Layout& layout, int32_t h_in, int32_t h_out);
-// round(angle / (pi/2)): 1 a corner, 2 a side vertex, anything else makes a block invalid.
-int32_t quarter_turns(double angle);
+// The counter-clockwise angle from outgoing half-edge h to outgoing half-edge g round their
+// common origin, in (0, 2 pi]; 2 pi when g == h.
+double sector_angle(const Layout& layout, int32_t h, int32_t g);
+
+// The living outgoing half-edges round each node, counter-clockwise from the -x direction:
+// node v's are out[start[v] .. start[v + 1]); position[h] is h's place among them (-1 if dead).
+struct Rotation {
+    explicit Rotation(std::pmr::memory_resource* m) : start(m), out(m), position(m) {}
+    std::pmr::vector<int32_t> start, out, position;
+    int32_t degree(int32_t v) const { return start[std::size_t(v) + 1] - start[std::size_t(v)]; }
+    int32_t at(int32_t v, int32_t i) const { return out[std::size_t(start[std::size_t(v)] + i)]; }
+};
+Rotation build_rotation(const Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
+                        std::pmr::memory_resource* memory);
 
 // The face structure of the arcs whose alive flag is set (all when alive is empty).
 struct FaceSet {
@@ -36,8 +48,8 @@ struct FaceSet {
     std::pmr::vector<double> area;          // signed, of the cycle's polyline
     std::pmr::vector<uint8_t> inside;       // 1: a face of the domain (area > 0, not outside a loop)
     std::pmr::vector<int32_t> holes;        // per cycle: inside cycles of area <= 0 it surrounds
-    std::pmr::vector<int32_t> corners;      // per cycle: nodes whose angle rounds to 90 degrees
-    std::pmr::vector<int32_t> bad_turns;    // per cycle: nodes whose angle rounds to 0, 270, 360
+    std::pmr::vector<int32_t> corners;      // per cycle: nodes where the field turns a quarter
+    std::pmr::vector<int32_t> bad_turns;    // per cycle: nodes where it turns 0, 3 or 4 quarters
     int32_t cycle_count() const { return int32_t(cycle_start.size()) - 1; }
     int32_t size(int32_t c) const { return cycle_start[std::size_t(c) + 1] - cycle_start[std::size_t(c)]; }
     int32_t at(int32_t c, int32_t i) const { return cycle[std::size_t(cycle_start[std::size_t(c)] + i)]; }
@@ -53,7 +65,8 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
 
 // Signed area (shoelace) of a closed sequence of half-edges.
 double cycle_area(const Layout& layout, const int32_t* halves, int32_t count);
-// Counts the corner and bad turns of a closed sequence of half-edges.
+// Counts the corners (sectors of one quarter turn, Layout::sector_quarters) and the bad turns
+// (neither one nor two) of a closed sequence of half-edges.
 void count_turns(const Layout& layout, const int32_t* halves, int32_t count, int32_t& corners, int32_t& bad);
 // A point strictly inside the polygon of a closed sequence of half-edges (of positive area).
 Vec2 point_inside(const Layout& layout, const int32_t* halves, int32_t count, std::pmr::memory_resource* memory);

@@ -51,14 +51,21 @@ struct LayoutBlock {
 
 struct Layout {
     explicit Layout(std::pmr::memory_resource* m)
-        : separatrices(m), nodes(m), arcs(m), points(m), blocks(m), block_arcs(m) {}
+        : separatrices(m), nodes(m), arcs(m), points(m), sector_quarters(m), blocks(m), block_arcs(m) {}
     Separatrices separatrices;
     std::pmr::vector<LayoutNode> nodes;
     std::pmr::vector<LayoutArc> arcs;
     std::pmr::vector<Vec2> points;
+    // Per half-edge h (faces.hpp): the quarter turns the cross-field makes across the sector
+    // from h counter-clockwise to the next half-edge round its origin. A block corner is a
+    // sector of one quarter, a side vertex one of two (layout/sectors.hpp).
+    std::pmr::vector<int8_t> sector_quarters;
     std::pmr::vector<LayoutBlock> blocks;
     std::pmr::vector<int32_t> block_arcs;
     int32_t merged_arcs = 0;   // interior arcs removed by super-block merging (§7, issue 1)
+    int32_t repair_merges = 0; // arcs removed between two faces that were no blocks, one block together
+    int32_t moved_corners = 0; // corners moved between faces of too many and too few (layout/move_corners.hpp)
+    double min_corner_angle = 0;  // radians: the smallest block corner, as drawn (a quality figure)
     bool blocks_valid = false; // every block four-cornered and simply connected, areas summing to the domain's
 };
 

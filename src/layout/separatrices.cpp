@@ -8,6 +8,7 @@
 #include <queue>
 #include <utility>
 
+#include "core/constants.hpp"
 #include "core/failure.hpp"
 #include "field/angles.hpp"
 #include "layout/trace_seeds.hpp"
@@ -79,7 +80,7 @@ class Tracer {
 public:
     Tracer(const TriMesh& mesh, const CrossField& field, const SeparatrixOptions& options, std::pmr::memory_resource* memory)
         : m_(mesh), f_(field), o_(options), mem_(memory), out_(memory), fronts_(memory), head_(memory),
-          entries_(memory), passed_(memory), scratch_(memory) {}
+          entries_(memory), passed_(memory), scratch_(memory), tail_(memory) {}
 
     Separatrices run() {
         const int32_t nt = m_.triangle_count();
@@ -116,32 +117,27 @@ public:
             fr.done = s.triangle < 0;
             fronts_.push_back(fr);
         }
-        using Key = std::pair<double, int32_t>;
-        std::priority_queue<Key, std::pmr::vector<Key>, std::greater<Key>> queue{std::greater<Key>{}, std::pmr::vector<Key>(mem_)};
         for (std::size_t i = 0; i < fronts_.size(); ++i)
-            if (!fronts_[i].done) queue.push({0.0, int32_t(i)});
-        while (!queue.empty()) {
-            const int32_t a = queue.top().second;
-            queue.pop();
-            if (fronts_[std::size_t(a)].done) continue;
-            step(a);
-            if (!fronts_[std::size_t(a)].done) queue.push({out_.lines[std::size_t(a)].length, a});
-        }
+            if (!fronts_[i].done) queue_.push({0.0, int32_t(i)});
+        do {
+            while (!queue_.empty()) {
+                const int32_t a = queue_.top().second;
+                queue_.pop();
+                if (fronts_[std::size_t(a)].done) continue;
+                step(a);
+                if (!fronts_[std::size_t(a)].done) queue_.push({out_.lines[std::size_t(a)].length, a});
+            }
+        } while (snap_narrow_pair());
         for (const Separatrix& l : out_.lines) {
             out_.spirals_cut += l.end == SeparatrixEnd::length_limit;
             out_.t_junctions += l.end == SeparatrixEnd::t_junction;
+            out_.withdrawn += l.end == SeparatrixEnd::withdrawn;
+            out_.narrow_snaps += l.end == SeparatrixEnd::singularity;
         }
         return std::move(out_);
     }
 
 private:
-    int32_t singularity_of(int32_t t) const {
-        auto it = std::lower_bound(f_.singularities.begin(), f_.singularities.end(), t,
-                                   [](const Singularity& s, int32_t tri) { return s.triangle < tri; });
-        if (it == f_.singularities.end() || it->triangle != t) return -1;
-        return int32_t(it - f_.singularities.begin());
-    }
-
     void register_segment(int32_t line, int32_t segment) {
         int32_t last = -1;
         for (int32_t t : passed_) {
@@ -187,45 +183,13 @@ private:
         const Vec2 seg = end - p;
         const double seg2 = dot(seg, seg);
 
-        // (b) capture by a singular triangle the step passes through.
-        int32_t capture = -1;
-        double capture_u = HUGE_VAL;
-        {
-            int32_t last = -1;
-            for (int32_t tri : passed_) {
-                if (tri == last || f_.triangle_k[std::size_t(tri)] == 0) continue;
-                last = tri;
-                const int32_t s = singularity_of(tri);
-                if (s < 0) continue;
-                const Vec2 c{f_.singularities[std::size_t(s)].at.x, f_.singularities[std::size_t(s)].at.y};
-                const double radius = o_.capture * mean_edge(m_, tri);
-                if (line.source == SeparatrixSource::singularity && line.source_index == s &&
-                    line.length <= 4 * radius)
-                    continue;
-                double u = seg2 > 0 ? dot(c - p, seg) / seg2 : 0.0;
-                u = std::min(1.0, std::max(0.0, u));
-                if (norm(p + u * seg - c) < radius && (u < capture_u || (u == capture_u && s < capture))) {
-                    capture_u = u;
-                    capture = s;
-                }
-            }
-        }
-        if (capture >= 0) {
-            const Vec2 c{f_.singularities[std::size_t(capture)].at.x, f_.singularities[std::size_t(capture)].at.y};
-            append(a, c);
-            line.end = SeparatrixEnd::singularity;
-            line.end_ref = capture;
-            fr.done = true;
-            return;
-        }
-
-        // (c) the first crossing of another path (or this one's, but its last two segments).
+        // (b) the first crossing of another path (or this one's, but its last two segments).
         int32_t hit_line = -1, hit_segment = -1;
         double hit_u = HUGE_VAL, hit_v = 0;
         const int32_t own_points = int32_t(line.points.size());
         int32_t join_line = -1;
         double join_u = HUGE_VAL;
-        const double join_radius = 2 * o_.capture * mean_edge(m_, t);
+        const double join_radius = o_.join * mean_edge(m_, t);
         {
             int32_t last = -1;
             for (int32_t tri : passed_) {
@@ -262,27 +226,32 @@ private:
                 }
             }
         }
+        // Both end at the midpoint of the other's tip and this step's nearest point to it, or
+        // at the tip, whichever the two reach without leaving the domain or crossing another
+        // path; if neither, there is no join.
+        bool at_midpoint = false;
         if (join_line >= 0 && join_u <= hit_u) {
-            // Both end at the midpoint of the other's tip and this step's nearest point to it.
+            const Vec2 tip = out_.lines[std::size_t(join_line)].points.back();
+            const int32_t tip_triangle = fronts_[std::size_t(join_line)].triangle;
+            const Vec2 mid = 0.5 * (tip + (p + join_u * seg));
+            at_midpoint = norm(mid - tip) > 0 && clear_path(t, p, mid, a, join_line) &&
+                          clear_path(tip_triangle, tip, mid, a, join_line);
+            if (!at_midpoint && !clear_path(t, p, tip, a, join_line)) join_line = -1;
+        }
+        if (join_line >= 0 && join_u <= hit_u) {
             Separatrix& other = out_.lines[std::size_t(join_line)];
-            Front& of = fronts_[std::size_t(join_line)];
             const Vec2 tip = other.points.back();
-            Vec2 meet = 0.5 * (tip + (p + join_u * seg));
-            scratch_.clear();
-            const SegmentWalk back = walk_segment(m_, f_.edges, of.triangle, tip, meet, &scratch_);
-            passed_.clear();
-            const SegmentWalk here = walk_segment(m_, f_.edges, t, p, meet, &passed_);
-            if (back.hit_cut || here.hit_cut || !(norm(meet - tip) > 0)) {
-                meet = tip;
+            Vec2 meet = tip;
+            if (at_midpoint) {
+                meet = 0.5 * (tip + (p + join_u * seg));
                 passed_.clear();
-                walk_segment(m_, f_.edges, t, p, meet, &passed_);
-            } else {
-                passed_.swap(scratch_);
+                walk_segment(m_, f_.edges, fronts_[std::size_t(join_line)].triangle, tip, meet, &passed_);
                 other.length += norm(meet - tip);
                 other.points.push_back(meet);
                 register_segment(join_line, int32_t(other.points.size()) - 2);
-                passed_.swap(scratch_);
             }
+            passed_.clear();
+            walk_segment(m_, f_.edges, t, p, meet, &passed_);
             append(a, meet);
             line.end = SeparatrixEnd::joined;
             line.end_ref = join_line;
@@ -303,6 +272,10 @@ private:
                 join(a, hit_line, hit_segment, hit_v, x);
                 return;
             }
+            if (runs_along(a, hit_line, hit_segment, x, 2 * mean_edge(m_, t))) {
+                withdraw(a);
+                return;
+            }
             append(a, x);
             line.end = SeparatrixEnd::t_junction;
             line.end_ref = hit_line;
@@ -314,6 +287,10 @@ private:
 
         // (a) a loop or feature edge.
         if (w.hit_cut) {
+            if (seg2 > 0 && landing_angle(w.edge, seg) < o_.shallow_landing) {
+                withdraw(a);
+                return;
+            }
             append(a, end);
             line.end = SeparatrixEnd::boundary;
             line.end_ref = w.edge;
@@ -327,10 +304,195 @@ private:
         fr.triangle = w.triangle;
         fr.heading = dir;
         fr.step = h;
-        // (d) a spiral.
+        // (c) a spiral.
         if (line.length > max_length_) {
             line.end = SeparatrixEnd::length_limit;
             fr.done = true;
+        }
+    }
+
+    // The nearest point of line l's path to x: its distance, and where (segment, param).
+    double distance_to_path(const Separatrix& l, Vec2 x, int32_t& segment, double& param) const {
+        double best = HUGE_VAL;
+        for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+            const Vec2 a = l.points[i], d = l.points[i + 1] - a;
+            const double d2 = dot(d, d);
+            const double u = d2 > 0 ? std::min(1.0, std::max(0.0, dot(x - a, d) / d2)) : 0.0;
+            const double r = norm(a + u * d - x);
+            if (r < best) best = r, segment = int32_t(i), param = u;
+        }
+        return best;
+    }
+
+    // Narrow blocks (paper §7, issue 2): a trace a that passes a singular point s closer than
+    // SeparatrixOptions::narrow, while a separatrix b of s passes as close to a's start, runs
+    // side by side with b: they are one field line. a is cut where it comes nearest s and goes
+    // straight to it, b gives way, and the traces that had stopped on either part go on. One pair at
+    // a time, singularities and lines in index order; false when there is none.
+    bool snap_narrow_pair() {
+        const int32_t lines = int32_t(out_.lines.size());
+        for (int32_t s = 0; s < int32_t(f_.singularities.size()); ++s) {
+            const Singularity& sing = f_.singularities[std::size_t(s)];
+            const Vec2 c{sing.at.x, sing.at.y};
+            const double reach = o_.narrow * mean_edge(m_, sing.triangle);
+            for (int32_t a = 0; a < lines; ++a) {
+                const Separatrix& la = out_.lines[std::size_t(a)];
+                if (la.end == SeparatrixEnd::withdrawn || la.end == SeparatrixEnd::joined || la.points.size() < 2)
+                    continue;
+                if (la.source == SeparatrixSource::singularity && la.source_index == s) continue;
+                if (la.end == SeparatrixEnd::singularity && la.end_ref == s) continue;
+                // Side by side for a while: not a trace that starts next to s (from a corner
+                // s hugs, say). Two singular points may be closer.
+                const double apart = la.source == SeparatrixSource::singularity ? 2.5 * reach : 3 * reach;
+                if (!(norm(la.points.front() - c) > apart)) continue;
+                int32_t segment = -1;
+                double param = 0;
+                if (!(distance_to_path(la, c, segment, param) < reach)) continue;
+                int32_t partner = -1;
+                double nearest = reach;
+                for (int32_t b = 0; b < lines; ++b) {
+                    const Separatrix& lb = out_.lines[std::size_t(b)];
+                    if (b == a || lb.source != SeparatrixSource::singularity || lb.source_index != s ||
+                        lb.end == SeparatrixEnd::withdrawn || lb.end == SeparatrixEnd::joined ||
+                        lb.end == SeparatrixEnd::singularity)
+                        continue;
+                    int32_t seg_b;
+                    double param_b;
+                    // Head-on: b leaves s the way a comes past it.
+                    const Vec2 past = la.points[std::size_t(segment) + 1] - la.points[std::size_t(segment)];
+                    if (!(dot(past, unit(lb.direction)) < -std::cos(kPi / 4) * norm(past))) continue;
+                    const double r = distance_to_path(lb, la.points.front(), seg_b, param_b);
+                    if (r < nearest && side_by_side(la, segment, lb, 2 * reach)) nearest = r, partner = b;
+                }
+                if (partner < 0 || !splice(a, partner, segment, reach)) continue;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // The straight walk from p (in triangle t) to q crosses no path but those of lines a and b.
+    bool clear_path(int32_t t, Vec2 p, Vec2 q, int32_t a, int32_t b) {
+        scratch_.clear();
+        const SegmentWalk w = walk_segment(m_, f_.edges, t, p, q, &scratch_);
+        if (w.hit_cut) return false;
+        for (int32_t tri : scratch_) {
+            for (int32_t k = head_[std::size_t(tri)]; k >= 0; k = entries_[std::size_t(k)].next) {
+                const IndexEntry& e = entries_[std::size_t(k)];
+                if (e.line == a || e.line == b) continue;
+                const Separatrix& other = out_.lines[std::size_t(e.line)];
+                if (e.segment + 1 >= int32_t(other.points.size())) continue;
+                double u, v;
+                if (segments_cross(p, q, other.points[std::size_t(e.segment)], other.points[std::size_t(e.segment) + 1], u, v) &&
+                    u > 1e-9)
+                    return false;
+            }
+        }
+        return true;
+    }
+
+    // Every point of a up to point `last` lies within `gap` of b's path.
+    bool side_by_side(const Separatrix& a, int32_t last, const Separatrix& b, double gap) const {
+        int32_t segment;
+        double param;
+        for (int32_t i = 0; i <= last; ++i)
+            if (!(distance_to_path(b, a.points[std::size_t(i)], segment, param) < gap)) return false;
+        return true;
+    }
+
+    // Line a, which passes b's singular point after its point `passed`, takes b's way into
+    // it: a up to its point nearest b's point j (the first 2 x reach out), a short step
+    // across, then b's path back to the singular point, so a arrives along b's star direction.
+    // b withdraws. False, changing nothing, when the step across is long or crosses a path.
+    bool splice(int32_t a, int32_t b, int32_t passed, double reach) {
+        const Separatrix& lb = out_.lines[std::size_t(b)];
+        const Vec2 c = lb.points.front();
+        std::size_t j = 1;
+        while (j + 1 < lb.points.size() && norm(lb.points[j] - c) < 2 * reach) ++j;
+        const Separatrix& la = out_.lines[std::size_t(a)];
+        std::size_t i = 0;
+        for (std::size_t k = 1; k <= std::size_t(passed); ++k)
+            if (norm(la.points[k] - lb.points[j]) < norm(la.points[i] - lb.points[j])) i = k;
+        if (!(norm(la.points[i] - lb.points[j]) < 2 * reach)) return false;
+        // The walk out along b's first j segments gives the triangle of b's point j.
+        int32_t t = f_.singularities[std::size_t(lb.source_index)].triangle;
+        for (std::size_t k = 0; k < j; ++k) t = walk_segment(m_, f_.edges, t, lb.points[k], lb.points[k + 1], nullptr).triangle;
+        if (!clear_path(t, lb.points[j], la.points[i], a, b)) return false;
+
+        const int32_t s = lb.source_index;
+        tail_.assign(lb.points.begin(), lb.points.begin() + std::ptrdiff_t(j) + 1);
+        withdraw(b);
+        Separatrix& l = out_.lines[std::size_t(a)];
+        l.points.resize(i + 1);
+        for (std::size_t k = j + 1; k-- > 0;) l.points.push_back(tail_[k]);
+        // The new segments go into the index, walked out from the singular triangle.
+        t = f_.singularities[std::size_t(s)].triangle;
+        for (std::size_t k = 0; k < j; ++k) {
+            passed_.clear();
+            t = walk_segment(m_, f_.edges, t, tail_[k], tail_[k + 1], &passed_).triangle;
+            register_segment(a, int32_t(i + j - k));
+        }
+        passed_.clear();
+        walk_segment(m_, f_.edges, t, tail_[j], l.points[i], &passed_);
+        register_segment(a, int32_t(i));
+        l.length = 0;
+        for (std::size_t k = 1; k < l.points.size(); ++k) l.length += norm(l.points[k] - l.points[k - 1]);
+        l.end = SeparatrixEnd::singularity;
+        l.end_ref = s;
+        l.end_segment = -1;
+        l.end_param = 0;
+        fronts_[std::size_t(a)].done = true;
+        resume_stopped_on(a, int32_t(i));
+        return true;
+    }
+
+    // Line a, about to stop at x on segment `segment` of line b, meets b at under
+    // SeparatrixOptions::shallow_landing: both measured as chords `span` long, so a join's
+    // jog in b does not pass for a crossing. Then a runs along b: they are one field line.
+    bool runs_along(int32_t a, int32_t b, int32_t segment, Vec2 x, double span) const {
+        const auto& pb = out_.lines[std::size_t(b)].points;
+        std::size_t back = std::size_t(segment), ahead = std::size_t(segment) + 1;
+        while (back > 0 && norm(pb[back] - x) < span) --back;
+        while (ahead + 1 < pb.size() && norm(pb[ahead] - x) < span) ++ahead;
+        const auto& pa = out_.lines[std::size_t(a)].points;
+        std::size_t from = pa.size() - 1;
+        while (from > 0 && norm(pa[from] - x) < span) --from;
+        const Vec2 along = pb[ahead] - pb[back], in = x - pa[from];
+        if (!(dot(along, along) > 0) || !(dot(in, in) > 0)) return false;
+        return std::atan2(std::fabs(cross(along, in)), std::fabs(dot(along, in))) < o_.shallow_landing;
+    }
+
+    // The angle in [0, pi/2] between a step along d and mesh edge e.
+    double landing_angle(int32_t e, Vec2 d) const {
+        const Vec2 t = pv(m_, f_.edges.edge_vertices[2 * std::size_t(e)]) - pv(m_, f_.edges.edge_vertices[2 * std::size_t(e) + 1]);
+        return std::atan2(std::fabs(cross(t, d)), std::fabs(dot(t, d)));
+    }
+
+    // Line a ran along a boundary or another line into it: it goes, and every trace that
+    // stopped on it goes on.
+    void withdraw(int32_t a) {
+        Separatrix& line = out_.lines[std::size_t(a)];
+        line.points.resize(1);  // its index entries are stale from now on
+        line.length = 0;
+        line.end = SeparatrixEnd::withdrawn;
+        fronts_[std::size_t(a)].done = true;
+        resume_stopped_on(a, 0);
+    }
+
+    // Traces that stopped on line a at segment `from` or later step back and go on.
+    void resume_stopped_on(int32_t a, int32_t from) {
+        for (int32_t i = 0; i < int32_t(out_.lines.size()); ++i) {
+            Separatrix& l = out_.lines[std::size_t(i)];
+            if (l.end != SeparatrixEnd::t_junction || l.end_ref != a || l.end_segment < from) continue;
+            // The front still stands where its last step began.
+            l.length -= norm(l.points.back() - l.points[l.points.size() - 2]);
+            l.points.pop_back();
+            l.end = SeparatrixEnd::boundary;
+            l.end_ref = l.end_segment = -1;
+            l.end_param = 0;
+            fronts_[std::size_t(i)].done = false;
+            queue_.push({l.length, i});
+            resume_stopped_on(i, int32_t(l.points.size()) - 1);
         }
     }
 
@@ -378,6 +540,10 @@ private:
     std::pmr::vector<IndexEntry> entries_;
     std::pmr::vector<int32_t> passed_;
     std::pmr::vector<int32_t> scratch_;
+    std::pmr::vector<Vec2> tail_;  // a partner's path, while a snap splices it
+    using Key = std::pair<double, int32_t>;
+    std::priority_queue<Key, std::pmr::vector<Key>, std::greater<Key>> queue_{std::greater<Key>{},
+                                                                           std::pmr::vector<Key>(mem_)};
     double max_length_ = 0;
     int64_t max_steps_ = 0;
 };

@@ -21,14 +21,19 @@ enum class SeparatrixEnd : uint8_t {
     boundary,     // on a loop or feature edge: MeshEdges edge end_ref, at end_param along it
                   // (0 at its first vertex, 1 at its second); exactly at a mesh vertex the
                   // param is 0 or 1
-    singularity,  // captured by CrossField::singularities[end_ref]: the last point is its centre
+    singularity,  // at CrossField::singularities[end_ref], snapped there as one side of a
+                  // narrow block (SeparatrixOptions::narrow): the last point is its centre
     joined,       // met separatrix end_ref head-on, front to front: the two are one arc, and
                   // the last point of each is the same point (where the paths cross, or, when
-                  // a step passes within capture radius x 2 of the other's tip, the midpoint
+                  // a step passes within SeparatrixOptions::join of the other's tip, the midpoint
                   // of that tip and the step's nearest point to it)
     t_junction,   // ran into separatrix end_ref at its segment end_segment (points
                   // [end_segment], [end_segment + 1]), end_param along it: partial contiguity
     length_limit, // longer than SeparatrixOptions::max_length: a spiral, cut (counted)
+    withdrawn,    // ran along a loop, a feature or another separatrix and met it at under
+                  // SeparatrixOptions::shallow_landing: in the continuous field it is that
+                  // curve, so it is no arc of the layout; points holds only its start, and
+                  // the traces that had stopped on it went on
 };
 
 struct Separatrix {
@@ -46,8 +51,14 @@ struct Separatrix {
 
 struct SeparatrixOptions {
     double step = 0.25;          // integration step, times the local mean edge length
-    double capture = 0.5;        // capture radius of a singularity, times its triangle's mean edge length
+    double narrow = 1.5;         // a trace passing a singular point closer than this, times its
+                                 // triangle's mean edge length, while one of its separatrices
+                                 // passes as close to the trace's start, is snapped onto it
+    double join = 1.0;           // two fronts head-on that pass closer than this, times the mean
+                                 // edge length, are one separatrix (paper §7, narrow blocks)
     double max_length = 8;       // times the perimeter of the domain's bounding box
+    double shallow_landing = 0.7853981633974483;  // radians: meeting a boundary or another
+                                                  // line at a smaller angle withdraws the trace
 };
 
 struct Separatrices {
@@ -56,6 +67,8 @@ struct Separatrices {
                                          // direction, then corners by index and direction
     int32_t spirals_cut = 0;             // lines that ended at length_limit
     int32_t t_junctions = 0;
+    int32_t withdrawn = 0;               // lines that ended withdrawn
+    int32_t narrow_snaps = 0;            // narrow blocks closed: lines snapped onto a singular point
 };
 
 // Traces every separatrix of the field (the stage's data in field/cross_field.hpp). All fronts

@@ -1,7 +1,11 @@
 // Super-block merging (paper §7, design §1): greedy removal of interior arcs between blocks whose union is a block, then the layout packed again.
 #include "layout/super_blocks.hpp"
 
+#include <cmath>
+
+#include "core/constants.hpp"
 #include "layout/faces.hpp"
+#include "layout/sectors.hpp"
 
 namespace crossblock {
 
@@ -40,16 +44,25 @@ void dissolve(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::ve
         layout.points.push_back(layout.points[std::size_t(b.first + (b_reversed ? b.count - 1 - i : i))]);
     joined.count = a.count + b.count - 1;
     layout.arcs.push_back(joined);
+    // Its ends keep the sectors of the arcs they continue.
+    layout.sector_quarters.push_back(layout.sector_quarters[std::size_t(2 * first + (a_reversed ? 1 : 0))]);
+    layout.sector_quarters.push_back(layout.sector_quarters[std::size_t(2 * second + (b_reversed ? 0 : 1))]);
     arc_alive.push_back(1);
     arc_alive[std::size_t(first)] = 0;
     arc_alive[std::size_t(second)] = 0;
     node_alive[std::size_t(n)] = 0;
 }
 
+// A face's turn from h_in to h_out spans its quarter count to within 45 degrees.
+bool turn_looks_right(const Layout& layout, int32_t h_in, int32_t h_out) {
+    const double quarters = face_angle(layout, h_in, h_out) / (kPi / 2);
+    return std::fabs(quarters - layout.sector_quarters[std::size_t(h_out)]) < 0.5;
+}
+
 }  // namespace
 
 int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::vector<uint8_t>& node_alive,
-                           std::pmr::memory_resource* memory) {
+                           std::pmr::memory_resource* memory, bool repair) {
     int32_t merged = 0;
     FaceSet faces = build_faces(layout, arc_alive, memory);
     std::pmr::vector<int32_t> union_cycle(memory);
@@ -61,7 +74,9 @@ int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive,
         for (int32_t a = 0; a < int32_t(layout.arcs.size()); ++a) {
             if (!arc_alive[std::size_t(a)] || layout.arcs[std::size_t(a)].kind != ArcKind::interior) continue;
             const int32_t fa = faces.face_of[2 * std::size_t(a)], fb = faces.face_of[2 * std::size_t(a) + 1];
-            if (fa == fb || !faces.valid_block(fa) || !faces.valid_block(fb)) continue;
+            if (fa == fb || !faces.inside[std::size_t(fa)] || !faces.inside[std::size_t(fb)]) continue;
+            const bool both_blocks = faces.valid_block(fa) && faces.valid_block(fb);
+            if (both_blocks == repair) continue;
             // The union's boundary: fa after the arc, then fb after its twin.
             union_cycle.clear();
             for (int32_t f : {fa, fb}) {
@@ -81,9 +96,27 @@ int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive,
                 as = stamp;
             }
             if (!simple) continue;
+            // Tried with the arc's sectors absorbed by those before its half-edges round their
+            // origins (the next of their twins), put back if the union is no block.
+            const int32_t pred_from = faces.next[2 * std::size_t(a) + 1], pred_to = faces.next[2 * std::size_t(a)];
+            const int8_t keep_from = layout.sector_quarters[std::size_t(pred_from)];
+            const int8_t keep_to = layout.sector_quarters[std::size_t(pred_to)];
+            absorb_sectors(layout, a, pred_from, pred_to);
             int32_t corners = 0, bad = 0;
             count_turns(layout, union_cycle.data(), int32_t(union_cycle.size()), corners, bad);
-            if (corners != 4 || bad != 0) continue;
+            // The sectors joined at the arc's ends must look like what they count: no 240-degree
+            // "side" where three blocks met at a 3-valent singular point.
+            bool shaped = true;
+            for (std::size_t i = 0; i < union_cycle.size(); ++i) {
+                const int32_t h = union_cycle[i];
+                if (h == pred_from || h == pred_to)
+                    shaped = shaped && turn_looks_right(layout, union_cycle[(i + union_cycle.size() - 1) % union_cycle.size()], h);
+            }
+            if (corners != 4 || bad != 0 || !shaped) {
+                layout.sector_quarters[std::size_t(pred_to)] = keep_to;
+                layout.sector_quarters[std::size_t(pred_from)] = keep_from;
+                continue;
+            }
             arc_alive[std::size_t(a)] = 0;
             ++merged;
             const int32_t from = layout.arcs[std::size_t(a)].from, to = layout.arcs[std::size_t(a)].to;
@@ -107,8 +140,11 @@ void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
     }
     std::pmr::vector<LayoutArc> arcs(memory);
     std::pmr::vector<Vec2> points(memory);
+    std::pmr::vector<int8_t> quarters(memory);
     for (std::size_t a = 0; a < layout.arcs.size(); ++a) {
         if (!arc_alive[a]) continue;
+        quarters.push_back(layout.sector_quarters[2 * a]);
+        quarters.push_back(layout.sector_quarters[2 * a + 1]);
         LayoutArc arc = layout.arcs[a];
         const int32_t first = int32_t(points.size());
         for (int32_t i = 0; i < arc.count; ++i) points.push_back(layout.points[std::size_t(arc.first + i)]);
@@ -120,6 +156,7 @@ void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
     layout.nodes.swap(nodes);
     layout.arcs.swap(arcs);
     layout.points.swap(points);
+    layout.sector_quarters.swap(quarters);
 }
 
 }  // namespace crossblock

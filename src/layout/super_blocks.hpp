@@ -13,8 +13,12 @@ namespace crossblock {
 // no node twice on its boundary) has four corners and no other turn. A landing or
 // T-junction node left with two arcs of one loop or one separatrix disappears, the two
 // arcs becoming one (appended; the old ones die). Returns the arcs removed.
+//
+// With `repair`, the arcs taken are instead those with a face on either side that is not a
+// block: a face of 3 corners beside one of 5 (the two halves of a +1/-1 pair of the field
+// that a separatrix runs between) is one block once the arc between them goes.
 int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::vector<uint8_t>& node_alive,
-                           std::pmr::memory_resource* memory);
+                           std::pmr::memory_resource* memory, bool repair = false);
 
 // Drops the dead arcs and nodes, renumbering the living ones in order, and packs the points.
 void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,

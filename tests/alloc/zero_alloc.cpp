@@ -1,4 +1,4 @@
-// Proves design §4: parsing, decomposing (to the cross-field), reporting and writing touch no global heap at all.
+// Proves design §4: parsing, decomposing (to the block layout), reporting and writing touch no global heap at all.
 //
 // The global operator new/delete (every variant) and malloc/calloc/realloc/free/aligned_alloc/
 // posix_memalign/memalign/valloc/pvalloc are replaced here and count the calls made while a
@@ -317,14 +317,14 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
-    options.until = CB_STAGE_FIELD;  // the last stage that exists so far
+    options.until = CB_STAGE_LAYOUT;  // the last stage that exists so far
     if (cb_decompose(ctx, g, &options, &r) != CB_OK || cb_result_stage(r, &stage) != CB_OK ||
-        stage != CB_STAGE_FIELD) {
+        stage != CB_STAGE_LAYOUT) {
         *why = cb_context_errmsg(ctx);
         return;
     }
     if (cb_result_report(r, &text, &length) != CB_OK || length == 0 ||
-        std::strstr(text, "\"status\": \"ok\"") == nullptr) {
+        std::strstr(text, "\"status\": \"ok\"") == nullptr || std::strstr(text, "\"layout\": {") == nullptr) {
         *why = "report";
         return;
     }
@@ -358,6 +358,27 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     // A failing view (index out of range) sets a message, still without the heap.
     if (cb_result_singularity(r, singularities, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_ERR_USAGE) {
         *why = "field view out of range";
+        return;
+    }
+    // Every layout view, the last node, arc and block, each side of it.
+    int32_t nodes = 0, arcs = 0, blocks = 0, corners[4] = {-1, -1, -1, -1}, n = 0;
+    const double* xy = nullptr;
+    const int32_t* side = nullptr;
+    if (cb_result_layout_counts(r, &nodes, &arcs, &blocks, nullptr, nullptr) != CB_OK || nodes < 1 || arcs < 1 ||
+        blocks < 1 || cb_result_layout_node(r, nodes - 1, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_OK ||
+        cb_result_layout_arc(r, arcs - 1, nullptr, nullptr, nullptr, nullptr, &xy, &n) != CB_OK || xy == nullptr ||
+        cb_result_block(r, blocks - 1, corners, nullptr) != CB_OK || corners[3] < 0) {
+        *why = "layout views";
+        return;
+    }
+    for (int32_t s = 0; s < 4; ++s)
+        if (cb_result_block_side(r, blocks - 1, s, &side, &n) != CB_OK || side == nullptr || n < 1) {
+            *why = "block side";
+            return;
+        }
+    if (cb_result_layout_node(r, nodes, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_ERR_USAGE ||
+        cb_result_block_side(r, 0, 4, &side, &n) != CB_ERR_USAGE) {
+        *why = "layout view out of range";
         return;
     }
     *ok = true;

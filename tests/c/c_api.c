@@ -115,13 +115,16 @@ static void test_decompose_and_report(cb_context* ctx) {
     CHECK(cb_result_svg(r, &svg, &length) == CB_OK);
     CHECK(svg != NULL && starts_with(svg, "<svg"));
 
-    /* The stages after the field do not exist yet. */
+    /* The layout stage runs in the fixed buffer too; the stages after it do not exist yet. */
     options.until = CB_STAGE_LAYOUT;
+    CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
+    CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_LAYOUT);
+    options.until = CB_STAGE_DIVISIONS;
     r = (cb_result*)&options;
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_NOT_IMPLEMENTED);
     CHECK(r == NULL);
     CHECK(strstr(cb_context_errmsg(ctx), "not implemented") != NULL);
-    CHECK(strstr(cb_context_errmsg(ctx), "layout") != NULL);
+    CHECK(strstr(cb_context_errmsg(ctx), "the divisions stage") != NULL);
 }
 
 static void test_parse_error(cb_context* ctx) {
@@ -400,6 +403,220 @@ static void test_field(const char* folder) {
     cb_context_destroy(ctx);
 }
 
+/* The nodes an entry 2 * arc + reversed of a block side starts and ends at; -1 if not an arc. */
+static int32_t entry_node(const cb_result* r, int32_t entry, int at_end) {
+    int32_t from = -1, to = -1;
+    if (cb_result_layout_arc(r, entry / 2, NULL, NULL, &from, &to, NULL, NULL) != CB_OK) return -1;
+    return (entry % 2 == 1) == (at_end != 0) ? from : to;
+}
+
+/* Whether a polyline point is exactly where a node is. */
+static int at_node(const cb_result* r, int32_t node, const double* p) {
+    double x = 0, y = 0;
+    if (cb_result_layout_node(r, node, NULL, &x, &y, NULL, NULL) != CB_OK) return 0;
+    return p[0] == x && p[1] == y;
+}
+
+/* A valid layout seen from C: nodes and arcs in range and joined, each block's four sides
+   chaining node to node from corners[s] to corners[(s + 1) % 4], the sides tiling one array
+   (the block_arcs), every arc on the block sides it has in the domain, areas summing. */
+static void check_layout(const cb_result* r, const char* name) {
+    int32_t nodes = -1, arcs = -1, blocks = -1, separatrices = -1, t_junctions = -1;
+    int32_t i, s, e, loops = 0, features = 0, singularities = 0, field_corners = 0;
+    int32_t bad_nodes = 0, bad_arcs = 0, bad_chains = 0, bad_uses = 0, bad_tiles = 0;
+    int32_t* uses; /* per arc: +1 forward, +100 backward */
+    const int32_t* lowest = NULL;
+    size_t entries = 0, expected = 0;
+    double area_sum = 0, domain_area = 0;
+    const cb_geometry* g = NULL;
+
+    CHECK(cb_result_layout_counts(r, &nodes, &arcs, &blocks, &separatrices, &t_junctions) == CB_OK);
+    CHECK(nodes > 0 && arcs > 0 && blocks > 0 && separatrices >= 0 && t_junctions >= 0);
+    CHECK(t_junctions <= separatrices);
+    CHECK(cb_result_field_counts(r, &singularities, &field_corners, NULL) == CB_OK);
+    CHECK(cb_result_geometry(r, &g) == CB_OK);
+    CHECK(cb_geometry_counts(g, &loops, &features, NULL, NULL) == CB_OK);
+    CHECK(cb_geometry_measures(g, &domain_area, NULL) == CB_OK);
+    if (nodes <= 0 || arcs <= 0 || blocks <= 0) return;
+
+    for (i = 0; i < nodes; ++i) {
+        int32_t kind = -1, ref = -1;
+        double z = 1;
+        if (cb_result_layout_node(r, i, &kind, NULL, NULL, &z, &ref) != CB_OK || z != 0) ++bad_nodes;
+        else if (kind == CB_NODE_SINGULARITY) bad_nodes += ref < 0 || ref >= singularities;
+        else if (kind == CB_NODE_CORNER) bad_nodes += ref < 0 || ref >= field_corners;
+        else if (kind == CB_NODE_LANDING || kind == CB_NODE_T_JUNCTION) bad_nodes += ref < 0 || ref >= separatrices;
+        else ++bad_nodes;
+    }
+    for (i = 0; i < arcs; ++i) {
+        int32_t kind = -1, ref = -1, from = -1, to = -1, n = 0, refs;
+        const double* xy = NULL;
+        if (cb_result_layout_arc(r, i, &kind, &ref, &from, &to, &xy, &n) != CB_OK) {
+            ++bad_arcs;
+            continue;
+        }
+        refs = kind == CB_ARC_BOUNDARY ? loops : kind == CB_ARC_FEATURE ? features
+               : kind == CB_ARC_INTERIOR ? separatrices : -1;
+        if (ref < 0 || ref >= refs || from < 0 || from >= nodes || to < 0 || to >= nodes || n < 2 || !xy ||
+            !at_node(r, from, xy) || !at_node(r, to, xy + 2 * (n - 1)))
+            ++bad_arcs;
+        expected += kind == CB_ARC_BOUNDARY ? 1 : 2;
+    }
+    uses = (int32_t*)calloc((size_t)arcs, sizeof *uses);
+    if (!uses) return;
+    for (i = 0; i < blocks; ++i) {
+        int32_t corners[4] = {-1, -1, -1, -1};
+        double area = 0;
+        CHECK(cb_result_block(r, i, corners, &area) == CB_OK);
+        CHECK(area > 0);
+        area_sum += area;
+        for (s = 0; s < 4; ++s) {
+            const int32_t* side = NULL;
+            int32_t n = 0, node = corners[s];
+            CHECK(corners[s] >= 0 && corners[s] < nodes);
+            if (cb_result_block_side(r, i, s, &side, &n) != CB_OK || n < 1 || !side) {
+                ++bad_chains;
+                continue;
+            }
+            if (!lowest || side < lowest) lowest = side;
+            entries += (size_t)n;
+            for (e = 0; e < n; ++e) {
+                if (side[e] < 0 || side[e] >= 2 * arcs || entry_node(r, side[e], 0) != node) {
+                    ++bad_chains;
+                    break;
+                }
+                node = entry_node(r, side[e], 1);
+                uses[side[e] / 2] += side[e] % 2 ? 100 : 1;
+            }
+            if (node != corners[(s + 1) % 4]) ++bad_chains;
+        }
+    }
+    /* The sides are consecutive pieces of one array of `entries` entries: each side starts
+       where another ends, or at the lowest address. */
+    for (i = 0; i < blocks; ++i)
+        for (s = 0; s < 4; ++s) {
+            const int32_t* side = NULL;
+            int32_t n = 0, j, t, found = 0;
+            if (cb_result_block_side(r, i, s, &side, &n) != CB_OK) continue;
+            if (side == lowest) continue;
+            for (j = 0; j < blocks && !found; ++j)
+                for (t = 0; t < 4 && !found; ++t) {
+                    const int32_t* other = NULL;
+                    int32_t m = 0;
+                    if (cb_result_block_side(r, j, t, &other, &m) == CB_OK && other + m == side) found = 1;
+                }
+            bad_tiles += !found;
+            bad_tiles += side + n > lowest + entries;
+        }
+    for (i = 0; i < arcs; ++i) {
+        int32_t kind = -1;
+        cb_result_layout_arc(r, i, &kind, NULL, NULL, NULL, NULL, NULL);
+        /* A boundary arc has the domain on its left: one block runs it forward. Interior and
+           feature arcs have a block on each side, running them in opposite directions. */
+        bad_uses += uses[i] != (kind == CB_ARC_BOUNDARY ? 1 : 101);
+    }
+    free(uses);
+    if (bad_nodes || bad_arcs || bad_chains || bad_uses || bad_tiles || entries != expected)
+        fprintf(stderr, "c_api: %s: bad nodes %d, arcs %d, chains %d, uses %d, tiles %d; %d entries, %d expected\n",
+                name, (int)bad_nodes, (int)bad_arcs, (int)bad_chains, (int)bad_uses, (int)bad_tiles,
+                (int)entries, (int)expected);
+    CHECK(bad_nodes == 0);
+    CHECK(bad_arcs == 0);
+    CHECK(bad_chains == 0);
+    CHECK(bad_uses == 0);
+    CHECK(bad_tiles == 0);
+    CHECK(entries == expected);
+    CHECK(area_sum > domain_area * (1 - 1e-9) && area_sum < domain_area * (1 + 1e-9));
+    CHECK(nodes - arcs + blocks + loops == 2); /* Euler, for a connected planar graph */
+}
+
+/* The layout accessors: usage before the stage, values, ranges, NULL outs. */
+static void test_layout(const char* folder) {
+    static const char* const names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
+                                        "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
+    cb_context* ctx = NULL;
+    cb_result* r;
+    int32_t nodes = -7, arcs = -7, blocks = -7, seps = -7, tj = -7, kind = 99, ref = 99, from = 99, to = 99;
+    int32_t n = 99, corners[4] = {99, 99, 99, 99};
+    double x = 99, y = 99, z = 99, area = 99;
+    const double* xy = NULL;
+    const int32_t* side = NULL;
+    size_t i;
+
+    CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
+    if (!ctx) return;
+
+    /* Before the layout stage: CB_ERR_USAGE with a message naming the call, outs left alone. */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_FIELD);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_layout_counts(r, &nodes, &arcs, &blocks, &seps, &tj) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_layout_counts") != NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "layout stage") != NULL);
+        CHECK(nodes == -7 && arcs == -7 && blocks == -7 && seps == -7 && tj == -7);
+        CHECK(cb_result_layout_node(r, 0, &kind, &x, &y, &z, &ref) == CB_ERR_USAGE);
+        CHECK(kind == 99 && ref == 99 && x == 99 && y == 99 && z == 99);
+        CHECK(cb_result_layout_arc(r, 0, &kind, &ref, &from, &to, &xy, &n) == CB_ERR_USAGE);
+        CHECK(from == 99 && to == 99 && xy == NULL && n == 99);
+        CHECK(cb_result_block(r, 0, corners, &area) == CB_ERR_USAGE);
+        CHECK(corners[0] == 99 && corners[3] == 99 && area == 99);
+        CHECK(cb_result_block_side(r, 0, 0, &side, &n) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_block_side") != NULL);
+        CHECK(side == NULL && n == 99);
+    }
+    CHECK(cb_result_layout_counts(NULL, &nodes, &arcs, &blocks, &seps, &tj) == CB_ERR_USAGE);
+    CHECK(cb_result_layout_node(NULL, 0, &kind, &x, &y, &z, &ref) == CB_ERR_USAGE);
+    CHECK(cb_result_layout_arc(NULL, 0, &kind, &ref, &from, &to, &xy, &n) == CB_ERR_USAGE);
+    CHECK(cb_result_block(NULL, 0, corners, &area) == CB_ERR_USAGE);
+    CHECK(cb_result_block_side(NULL, 0, 0, &side, &n) == CB_ERR_USAGE);
+
+    /* Every example: a consistent layout. */
+    for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+        r = decompose_file(ctx, folder, names[i], CB_STAGE_LAYOUT);
+        CHECK(r != NULL);
+        if (r) check_layout(r, names[i]);
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+
+    /* The square is one block; ranges and NULL outs on it. */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_LAYOUT);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_layout_counts(r, &nodes, &arcs, &blocks, &seps, &tj) == CB_OK);
+        CHECK(nodes == 4 && arcs == 4 && blocks == 1 && seps == 0 && tj == 0);
+        CHECK(cb_result_block(r, 0, corners, &area) == CB_OK);
+        CHECK(area > 1 - 1e-12 && area < 1 + 1e-12);
+        kind = ref = n = 99;
+        CHECK(cb_result_layout_node(r, nodes, &kind, &x, &y, &z, &ref) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "index 4 out of range: the layout has 4 nodes") != NULL);
+        CHECK(cb_result_layout_node(r, -1, &kind, &x, &y, &z, &ref) == CB_ERR_USAGE);
+        CHECK(kind == 99 && ref == 99);
+        CHECK(cb_result_layout_arc(r, arcs, &kind, &ref, &from, &to, &xy, &n) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "out of range: the layout has 4 arcs") != NULL);
+        CHECK(cb_result_layout_arc(r, -1, &kind, &ref, &from, &to, &xy, &n) == CB_ERR_USAGE);
+        CHECK(n == 99);
+        corners[0] = 99;
+        CHECK(cb_result_block(r, 1, corners, &area) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "index 1 out of range: the layout has 1 blocks") != NULL);
+        CHECK(corners[0] == 99);
+        side = NULL;
+        CHECK(cb_result_block_side(r, 1, 0, &side, &n) == CB_ERR_USAGE);
+        CHECK(cb_result_block_side(r, 0, 4, &side, &n) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "side 4 out of range") != NULL);
+        CHECK(cb_result_block_side(r, 0, -1, &side, &n) == CB_ERR_USAGE);
+        CHECK(side == NULL && n == 99);
+        CHECK(cb_result_layout_counts(r, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(strcmp(cb_context_errmsg(ctx), "") == 0);
+        CHECK(cb_result_layout_node(r, 0, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_layout_arc(r, 0, NULL, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_block(r, 0, NULL, NULL) == CB_OK);
+        CHECK(cb_result_block_side(r, 0, 3, NULL, NULL) == CB_OK);
+        CHECK(cb_result_block_side(r, 0, 3, &side, &n) == CB_OK);
+        CHECK(side != NULL && n == 1);
+    }
+    cb_context_destroy(ctx);
+}
+
 static void test_status_and_version(void) {
     cb_status code;
     CHECK(cb_version_number() == CB_VERSION_NUMBER);
@@ -439,6 +656,7 @@ int main(int argc, char** argv) {
     }
     test_out_of_memory();
     test_field(folder);
+    test_layout(folder);
 
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

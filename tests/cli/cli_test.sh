@@ -200,6 +200,55 @@ check "--smooth 0: no smoothing iteration ran" has "$OUT" '"smooth_iterations": 
 check "--smooth 0: no update" has "$OUT" '"smooth_updates": 0'
 check "--smooth 0: Poincare-Hopf still holds" has "$OUT" '"poincare_hopf_ok": true'
 
+# --- the layout stage: exit 0, every file, the report's layout keys ------------------------
+
+# The number of times TEXT occurs in FILE (several may be on one line).
+occurrences() { grep -o -- "$2" "$1" | wc -l | tr -d ' '; }
+# An integer value of the report: json_int FILE KEY (the first "KEY": N in it).
+json_int() { sed -n "s/.*\"$2\": \([0-9-][0-9]*\).*/\1/p" "$1" | head -n 1; }
+
+for name in square disk lshape square_hole naca0012 feature; do
+    dir=$TMP/layout_$name
+    run 0 "$name --until layout" --until layout --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
+        "$EXAMPLES/$name.cbg"
+    check "$name layout: SVG of the layout" has "$dir/$name.svg" "crossblock layout"
+    check "$name layout: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name layout: msh has the triangles" has "$dir/$name.msh" '$Elements'
+    check "$name layout: vtk is the layout" has "$dir/$name.vtk" "crossblock layout of "
+    check "$name layout: vtk has arc kinds" has "$dir/$name.vtk" "SCALARS arc_kind int 1"
+    check "$name layout: vtk has arc refs" has "$dir/$name.vtk" "SCALARS arc_ref int 1"
+    check "$name layout: vtk has node kinds" has "$dir/$name.vtk" "SCALARS node_kind int 1"
+    check "$name layout: vtk has no field data" lacks "$dir/$name.vtk" "VECTORS cross"
+    check "$name layout: report is JSON" json_ok "$dir/$name.json"
+    check "$name layout: report status ok" has "$dir/$name.json" '"status": "ok"'
+    for key in '"layout": {"separatrices": ' '"blocks": ' '"t_junctions": ' '"spirals_cut": ' \
+        '"blocks_valid": true' '"nodes": ' '"arcs": ' '"withdrawn": ' '"narrow_snaps": ' \
+        '"merged_arcs": ' '"min_corner_angle_deg": ' '"layout": [0-9]' '"field": {' '"triangulation": {'; do
+        check "$name layout: report has $key" has "$dir/$name.json" "$key"
+    done
+    check "$name layout: no divisions key" lacks "$dir/$name.json" '"divisions"'
+    blocks=$(json_int "$dir/$name.json" blocks)
+    check "$name layout: one filled polygon per block ($blocks)" same_text "$(occurrences "$dir/$name.svg" '<polygon fill="#')" "$blocks"
+    # VTK: a cell per arc and per node, the arcs' poly-lines (4) first, then the nodes' vertices (1).
+    arcs=$(json_int "$dir/$name.json" arcs)
+    nodes=$(json_int "$dir/$name.json" nodes)
+    check "$name layout: vtk cells are arcs + nodes" has "$dir/$name.vtk" "^CELL_TYPES $((arcs + nodes))\$"
+    check "$name layout: vtk has a poly-line per arc" same_text \
+        "$(sed -n '/^CELL_TYPES/,/^CELL_DATA/p' "$dir/$name.vtk" | grep -c '^4$')" "$arcs"
+    check "$name layout: vtk has a vertex per node" same_text \
+        "$(sed -n '/^CELL_TYPES/,/^CELL_DATA/p' "$dir/$name.vtk" | grep -c '^1$')" "$nodes"
+done
+check "square layout: 1 block" same_text "$(json_int "$TMP/layout_square/square.json" blocks)" 1
+check "lshape layout: 2 blocks" same_text "$(json_int "$TMP/layout_lshape/lshape.json" blocks)" 2
+check "disk layout: 5 blocks" same_text "$(json_int "$TMP/layout_disk/disk.json" blocks)" 5
+run 0 "--until layout --report -" --until layout --quiet --report - "$EXAMPLES/naca0012.cbg"
+check "--until layout --report -: JSON on stdout" json_ok "$OUT"
+check "--until layout --report -: the layout's keys" has "$OUT" '"layout": {"separatrices": '
+check "--until layout --report -: nothing on stderr" test ! -s "$ERR"
+run 1 "--until layout --plot3d" --until layout --plot3d -o "$TMP/plot3d_layout" "$EXAMPLES/square.cbg"
+check "--plot3d at the layout stage is explained" has "$ERR" "it needs --until mesh"
+check "--plot3d refused: nothing written" empty_dir "$TMP/plot3d_layout"
+
 # --- a stage that does not exist yet: exit 3 ----------------------------------------------
 
 run 3 "default until (mesh)" --report "$TMP/mesh.json" "$EXAMPLES/square.cbg"
@@ -211,9 +260,10 @@ check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": 
 status=$(status_of "$TMP/mesh.json")
 message=$(head -n 1 "$ERR")
 check "mesh: failure status holds the message" same_text "$status" "$message"
-check "mesh: the message names the first missing stage" has "$ERR" "layout"
-run 3 "--until layout" --until layout "$EXAMPLES/square.cbg"
-check "layout: names the stage" has "$ERR" "the layout stage is not implemented"
+check "mesh: the message names the first missing stage" has "$ERR" "the divisions stage is not implemented"
+check "mesh: the message says where to stop" has "$ERR" "--until layout"
+run 3 "--until divisions" --until divisions "$EXAMPLES/square.cbg"
+check "divisions: names the stage" has "$ERR" "the divisions stage is not implemented"
 run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh --vtk -o "$TMP/tri" "$EXAMPLES/square_hole.cbg"
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
@@ -221,7 +271,7 @@ check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GR
 run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
 check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
 run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
-check "--report - on failure prints the failure report" has "$OUT" '"status": "the layout stage is not implemented'
+check "--report - on failure prints the failure report" has "$OUT" '"status": "the divisions stage is not implemented'
 run 3 "surface input" --until geometry "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 

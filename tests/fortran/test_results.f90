@@ -1,7 +1,8 @@
 ! Results from Fortran (design §3, §7): cb_options and its defaults, cbf_decompose until the
 ! geometry stage, every result accessor of this version (stage, geometry, report, SVG; the
 ! triangulation, its adjacency, MSH and VTK once that stage runs; the cross-field's counts,
-! singularities, corners and crosses, 1-based, with Poincare-Hopf), a progress callback that
+! singularities, corners and crosses, 1-based, with Poincare-Hopf; the layout's counts, nodes,
+! arcs, blocks and block sides, 1-based, chained corner to corner), a progress callback that
 ! goes on or cancels, a metric callback, the version, and the raw cb_* interfaces with their
 ! 0-based indices. Run: fortran_results examples/geometries
 module callbacks
@@ -86,6 +87,12 @@ program test_results
   call test_field("square.cbg", 1, 0, 0, 4)
   call test_field("disk.cbg", 1, 4, 0, 0)
   call test_field("square_hole.cbg", 0, 0, 4, -1)
+  call test_layout_before_the_stage()
+  call test_layout("square.cbg", 1)
+  call test_layout("lshape.cbg", 2)
+  call test_layout("disk.cbg", 5)
+  call test_layout("naca0012.cbg", -1)
+  call test_layout("feature.cbg", -1)
   call test_raw_interfaces()
 
   call cbf_context_destroy(ctx)
@@ -421,6 +428,211 @@ contains
                name // ": planar frames are u = x, v = y, n = z")
     call cbf_context_destroy(heap)
   end subroutine test_field
+
+  ! Before the layout stage every layout accessor is CB_ERR_USAGE, and the outs say "nothing".
+  subroutine test_layout_before_the_stage()
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: xy(:, :)
+    integer, allocatable :: arcs(:)
+    logical, allocatable :: reversed(:)
+    integer :: nodes, kind, ref, from, to, corners(4)
+    real(c_double) :: x, area
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/square.cbg", g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_FIELD, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose the square until field")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    nodes = 7
+    call cbf_result_layout_counts(r, nodes=nodes, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no layout counts at the field stage")
+    call check(nodes == 0, "and zero counts")
+    call check(index(cbf_context_errmsg(heap), "layout stage") > 0, "the message names the layout stage")
+    call cbf_result_layout_node(r, 1, kind, x, ref=ref, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no layout node at the field stage")
+    call check(kind == -1 .and. ref == 0, "and kind -1, ref 0 (none)")
+    call cbf_result_layout_arc(r, 1, kind, ref, from, to, xy, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no layout arc at the field stage")
+    call check(from == 0 .and. to == 0 .and. size(xy, 2) == 0, "and nodes 0, no points")
+    call cbf_result_block(r, 1, corners, area, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no block at the field stage")
+    call check(all(corners == 0) .and. area == 0, "and corners 0")
+    call cbf_result_block_side(r, 1, 1, arcs, reversed, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no block side at the field stage")
+    call check(size(arcs) == 0 .and. size(reversed) == 0, "and empty arrays")
+    call cbf_context_destroy(heap)
+  end subroutine test_layout_before_the_stage
+
+  ! The layout of an example, seen from Fortran: 1-based node, arc and block numbers that hold
+  ! together (arcs from node to node, sides from corner to corner), areas summing to the
+  ! domain's, out-of-range numbers refused, and the raw interfaces' 0-based equivalents.
+  ! blocks_expected -1: any number.
+  subroutine test_layout(name, blocks_expected)
+    character(len=*), intent(in) :: name
+    integer, intent(in) :: blocks_expected
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: xy(:, :), node_xy(:, :)
+    integer, allocatable :: arc_from(:), arc_to(:), arc_kind(:), arcs(:), uses(:)
+    logical, allocatable :: reversed(:)
+    integer :: nodes, narcs, blocks, separatrices, t_junctions, ns, nc, loops, features
+    integer :: i, s, j, kind, ref, node, corners(4), bad_nodes, bad_arcs, bad_sides, bad_uses
+    real(c_double) :: x, y, z, area, total, domain_area
+    integer(c_int32_t) :: raw_corners(4), raw_n, raw_from, raw_to, raw_kind, raw_ref
+    type(c_ptr) :: raw_side, raw_xy
+    integer(c_int32_t), pointer :: entries(:)
+    character(len=:), allocatable :: json
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/" // name, g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
+    call check_status(ierr, CB_OK, name // ": decompose until layout")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    call check(cbf_result_stage(r) == CB_STAGE_LAYOUT, name // ": the stage completed is layout")
+    call cbf_result_layout_counts(r, nodes, narcs, blocks, separatrices, t_junctions, ierr)
+    call check_status(ierr, CB_OK, name // ": layout counts")
+    call check(nodes > 0 .and. narcs > 0 .and. blocks > 0 .and. t_junctions <= separatrices, &
+               name // ": nodes, arcs, blocks")
+    if (blocks_expected >= 0) call check(blocks == blocks_expected, name // ": the blocks expected")
+    json = cbf_result_report(r)
+    call check(index(json, '"blocks_valid": true') > 0, name // ": the report says the blocks are valid")
+    call cbf_result_field_counts(r, ns, nc)
+    call cbf_geometry_counts(g, loops=loops, features=features)
+    call cbf_geometry_measures(g, area=domain_area)
+
+    ! Nodes 1..nodes: a kind and a 1-based ref of that kind, z = 0.
+    allocate(node_xy(2, nodes))
+    bad_nodes = 0
+    do i = 1, nodes
+      call cbf_result_layout_node(r, i, kind, x, y, z, ref, ierr)
+      node_xy(:, i) = [x, y]
+      if (ierr /= CB_OK .or. z /= 0) then
+        bad_nodes = bad_nodes + 1
+      else if (kind == CB_NODE_SINGULARITY) then
+        if (ref < 1 .or. ref > ns) bad_nodes = bad_nodes + 1
+      else if (kind == CB_NODE_CORNER) then
+        if (ref < 1 .or. ref > nc) bad_nodes = bad_nodes + 1
+      else if (kind == CB_NODE_LANDING .or. kind == CB_NODE_T_JUNCTION) then
+        if (ref < 1 .or. ref > separatrices) bad_nodes = bad_nodes + 1
+      else
+        bad_nodes = bad_nodes + 1
+      end if
+    end do
+    call check(bad_nodes == 0, name // ": nodes with kinds and 1-based refs")
+
+    ! Arcs 1..narcs: 1-based refs and end nodes, a polyline xy(2, n) from one to the other.
+    allocate(arc_from(narcs), arc_to(narcs), arc_kind(narcs))
+    bad_arcs = 0
+    do i = 1, narcs
+      call cbf_result_layout_arc(r, i, arc_kind(i), ref, arc_from(i), arc_to(i), xy, ierr)
+      if (ierr /= CB_OK .or. size(xy, 1) /= 2 .or. size(xy, 2) < 2) then
+        bad_arcs = bad_arcs + 1
+        cycle
+      end if
+      if (arc_from(i) < 1 .or. arc_from(i) > nodes .or. arc_to(i) < 1 .or. arc_to(i) > nodes) then
+        bad_arcs = bad_arcs + 1
+        cycle
+      end if
+      if (any(xy(:, 1) /= node_xy(:, arc_from(i))) .or. any(xy(:, size(xy, 2)) /= node_xy(:, arc_to(i)))) &
+          bad_arcs = bad_arcs + 1
+      select case (arc_kind(i))
+      case (CB_ARC_BOUNDARY)
+        if (ref < 1 .or. ref > loops) bad_arcs = bad_arcs + 1
+      case (CB_ARC_FEATURE)
+        if (ref < 1 .or. ref > features) bad_arcs = bad_arcs + 1
+      case (CB_ARC_INTERIOR)
+        if (ref < 1 .or. ref > separatrices) bad_arcs = bad_arcs + 1
+      case default
+        bad_arcs = bad_arcs + 1
+      end select
+    end do
+    call check(bad_arcs == 0, name // ": arcs from node to node, with kinds and 1-based refs")
+
+    ! Blocks: side s chains from corners(s) to corners(mod(s, 4) + 1); each boundary arc is run
+    ! once forward, each interior or feature arc once each way; the areas sum to the domain's.
+    allocate(uses(narcs))
+    uses = 0
+    bad_sides = 0
+    total = 0
+    do i = 1, blocks
+      call cbf_result_block(r, i, corners, area, ierr)
+      call check_status(ierr, CB_OK, name // ": block")
+      if (any(corners < 1) .or. any(corners > nodes) .or. .not. (area > 0)) bad_sides = bad_sides + 1
+      total = total + area
+      do s = 1, 4
+        call cbf_result_block_side(r, i, s, arcs, reversed, ierr)
+        if (ierr /= CB_OK .or. size(arcs) < 1 .or. size(arcs) /= size(reversed)) then
+          bad_sides = bad_sides + 1
+          cycle
+        end if
+        node = corners(s)
+        do j = 1, size(arcs)
+          if (arcs(j) < 1 .or. arcs(j) > narcs) then
+            bad_sides = bad_sides + 1
+            exit
+          end if
+          if (reversed(j)) then
+            if (arc_to(arcs(j)) /= node) bad_sides = bad_sides + 1
+            node = arc_from(arcs(j))
+            uses(arcs(j)) = uses(arcs(j)) + 100
+          else
+            if (arc_from(arcs(j)) /= node) bad_sides = bad_sides + 1
+            node = arc_to(arcs(j))
+            uses(arcs(j)) = uses(arcs(j)) + 1
+          end if
+        end do
+        if (node /= corners(mod(s, 4) + 1)) bad_sides = bad_sides + 1
+      end do
+    end do
+    call check(bad_sides == 0, name // ": block sides chain from corner to corner")
+    bad_uses = count(arc_kind == CB_ARC_BOUNDARY .and. uses /= 1) + count(arc_kind /= CB_ARC_BOUNDARY .and. uses /= 101)
+    call check(bad_uses == 0, name // ": boundary arcs on one block side, the others on two, once each way")
+    call check(abs(total - domain_area) <= 1e-9_c_double * domain_area, name // ": block areas sum to the domain's")
+
+    ! Out of range, on both sides; side numbers are 1 to 4.
+    call cbf_result_layout_node(r, nodes + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": node nodes + 1 does not exist")
+    call check(index(cbf_context_errmsg(heap), "out of range") > 0, name // ": the message says out of range")
+    call cbf_result_layout_node(r, 0, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": node 0 does not exist (1-based)")
+    call cbf_result_layout_arc(r, narcs + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": arc narcs + 1 does not exist")
+    call cbf_result_block(r, blocks + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": block blocks + 1 does not exist")
+    call cbf_result_block_side(r, 1, 0, arcs, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": side 0 does not exist (1 to 4)")
+    call check(size(arcs) == 0, name // ": and no arcs")
+    call cbf_result_block_side(r, 1, 5, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": side 5 does not exist")
+    call check(index(cbf_context_errmsg(heap), "side 4 out of range") > 0, name // ": C's message names side 4")
+
+    ! The raw interfaces: 0-based, the friendly numbers minus 1; entries 2 * arc + reversed.
+    call check_status(int(cb_result_block(r%ptr, 0_c_int32_t, raw_corners, area)), CB_OK, name // ": raw block 0")
+    call cbf_result_block(r, 1, corners)
+    call check(all(raw_corners == corners - 1), name // ": raw block 0 is friendly block 1, corners 0-based")
+    call check_status(int(cb_result_block_side(r%ptr, 0_c_int32_t, 3_c_int32_t, raw_side, raw_n)), CB_OK, &
+                      name // ": raw side 3")
+    call cbf_result_block_side(r, 1, 4, arcs, reversed)
+    call check(raw_n == size(arcs), name // ": raw side 3 is friendly side 4")
+    if (raw_n == size(arcs) .and. raw_n > 0) then
+      call c_f_pointer(raw_side, entries, [int(raw_n)])
+      call check(all(entries == 2 * (arcs - 1) + merge(1, 0, reversed)), name // ": raw entries 2 * arc + reversed")
+    end if
+    call check_status(int(cb_result_layout_arc(r%ptr, 0_c_int32_t, raw_kind, raw_ref, raw_from, raw_to, raw_xy, raw_n)), &
+                      CB_OK, name // ": raw arc 0")
+    call check(raw_from == arc_from(1) - 1 .and. raw_to == arc_to(1) - 1 .and. raw_kind == arc_kind(1), &
+               name // ": raw arc 0 is friendly arc 1, its nodes 0-based")
+    call check_status(int(cb_result_block_side(r%ptr, 0_c_int32_t, 4_c_int32_t, raw_side, raw_n)), CB_ERR_USAGE, &
+                      name // ": raw side 4 does not exist")
+    call cbf_context_destroy(heap)
+  end subroutine test_layout
 
   ! The raw layer: C's names, arguments and 0-based indices.
   subroutine test_raw_interfaces()

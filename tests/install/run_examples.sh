@@ -1,8 +1,9 @@
 #!/bin/sh
 # Runs the examples (examples/c/decompose.c, examples/fortran/decompose.f90), built in the
 # tree or against an installation: each decomposes the default NACA 0012 and a file given
-# on the command line, prints counts and the report, and exits 2 with the message on bad
-# input. Usage (from the repository root): sh tests/install/run_examples.sh PROGRAM...
+# on the command line until the layout, prints counts, the blocks and the report, and exits
+# 2 with the message on bad input.
+# Usage (from the repository root): sh tests/install/run_examples.sh PROGRAM...
 set -u
 if [ $# -eq 0 ]; then
     echo "usage: run_examples.sh PROGRAM..." >&2
@@ -38,6 +39,8 @@ for program in "$@"; do
     check "$program" "the default input" 0 '"status": "ok"' out
     check "$program" "the default input's counts" 0 \
         "examples/geometries/naca0012.cbg: loops 2 (holes 1), features 0, corners 5" out
+    check "$program" "the default input's layout" 0 '  layout: ' out
+    check "$program" "the default input's report has the layout" 0 '"layout": {"separatrices": ' out
     check "$program" "a file given" 0 '"input": "examples/geometries/feature.cbg"' out \
         examples/geometries/feature.cbg
     check "$program" "bad input" 2 "$TMP/bad.cbg:4:9: error: " err "$TMP/bad.cbg"

@@ -1,0 +1,146 @@
+// Quarter turns per sector round each layout node, from the field's corners and singularities (paper §5, §7).
+#include "layout/sectors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "layout/faces.hpp"
+
+namespace crossblock {
+
+namespace {
+
+bool is_cut(const Layout& layout, int32_t h) {
+    const ArcKind k = layout.arcs[std::size_t(half_edge_arc(h))].kind;
+    return k == ArcKind::boundary || k == ArcKind::feature;
+}
+
+// A loop arc leaving its origin backwards has the domain on its right: the fan that begins
+// there, counter-clockwise, lies outside.
+bool outside_fan(const Layout& layout, int32_t h) {
+    return half_edge_reversed(h) && layout.arcs[std::size_t(half_edge_arc(h))].kind == ArcKind::boundary;
+}
+
+double angle_gap(double a, double b) {
+    double d = std::fmod(std::fabs(a - b), 2 * kPi);
+    return std::min(d, 2 * kPi - d);
+}
+
+// The n_c of the field corner at mesh vertex `vertex` whose fan begins in direction `start`;
+// 2 if the field lists none there.
+int32_t fan_quarters(const CrossField& field, const std::pmr::vector<int32_t>& corners_by_vertex, int32_t vertex,
+                     double start) {
+    auto it = std::lower_bound(corners_by_vertex.begin(), corners_by_vertex.end(), vertex,
+                               [&](int32_t c, int32_t v) { return field.corners[std::size_t(c)].vertex < v; });
+    int32_t best = -1;
+    double best_gap = 1e-6;
+    for (; it != corners_by_vertex.end() && field.corners[std::size_t(*it)].vertex == vertex; ++it) {
+        double gap = angle_gap(field.corners[std::size_t(*it)].start, start);
+        if (gap < best_gap) best_gap = gap, best = *it;
+    }
+    return best >= 0 ? field.corners[std::size_t(best)].n : 2;
+}
+
+// Shares q quarters among the sectors with the given angles: in proportion, largest
+// remainder first, none below `floor_each`.
+void apportion(const double* angle, int32_t count, int32_t q, int32_t floor_each, int32_t* out) {
+    double total = 0;
+    for (int32_t i = 0; i < count; ++i) total += angle[i];
+    auto raw = [&](int32_t i) { return total > 0 ? angle[i] * q / total : double(q) / count; };
+    int32_t sum = 0;
+    for (int32_t i = 0; i < count; ++i) {
+        out[i] = std::max(floor_each, int32_t(std::floor(raw(i))));
+        sum += out[i];
+    }
+    while (sum < q) {
+        int32_t best = 0;
+        for (int32_t i = 1; i < count; ++i)
+            if (raw(i) - out[i] > raw(best) - out[best]) best = i;
+        ++out[best], ++sum;
+    }
+    while (sum > q) {
+        int32_t best = -1;
+        for (int32_t i = 0; i < count; ++i)
+            if (out[i] > floor_each && (best < 0 || raw(i) - out[i] < raw(best) - out[best])) best = i;
+        if (best < 0) break;
+        --out[best], --sum;
+    }
+}
+
+}  // namespace
+
+void assign_sector_quarters(const CrossField& field, Layout& layout, std::pmr::memory_resource* memory) {
+    const std::pmr::vector<uint8_t> all(memory);
+    const Rotation r = build_rotation(layout, all, memory);
+    layout.sector_quarters.assign(2 * layout.arcs.size(), 0);
+
+    std::pmr::vector<int32_t> corners_by_vertex(memory);
+    for (int32_t c = 0; c < int32_t(field.corners.size()); ++c) corners_by_vertex.push_back(c);
+    std::sort(corners_by_vertex.begin(), corners_by_vertex.end(), [&](int32_t a, int32_t b) {
+        int32_t va = field.corners[std::size_t(a)].vertex, vb = field.corners[std::size_t(b)].vertex;
+        return va != vb ? va < vb : a < b;
+    });
+
+    std::pmr::vector<double> angle(memory);
+    std::pmr::vector<int32_t> share(memory);
+    for (int32_t v = 0; v < int32_t(layout.nodes.size()); ++v) {
+        const int32_t d = r.degree(v);
+        if (d == 0) continue;
+        const LayoutNode& node = layout.nodes[std::size_t(v)];
+        int32_t first = -1;  // a cut half-edge, where fans begin
+        for (int32_t i = 0; i < d && first < 0; ++i)
+            if (is_cut(layout, r.at(v, i))) first = i;
+        if (first < 0 && node.kind == NodeKind::t_junction && d == 3) {
+            // The stopped trace's last arc, and straight on (two quarters) across from it.
+            int32_t arriving = -1;
+            for (int32_t i = 0; i < d; ++i) {
+                const int32_t h = r.at(v, i);
+                const LayoutArc& arc = layout.arcs[std::size_t(half_edge_arc(h))];
+                if (half_edge_reversed(h) && arc.ref == node.ref && (arriving < 0 || h > r.at(v, arriving)))
+                    arriving = i;
+            }
+            if (arriving >= 0) {
+                for (int32_t i = 0; i < d; ++i) layout.sector_quarters[std::size_t(r.at(v, i))] = 1;
+                layout.sector_quarters[std::size_t(r.at(v, (arriving + 1) % d))] = 2;
+                continue;
+            }
+        }
+        const int32_t vertex = node.kind == NodeKind::corner ? field.corners[std::size_t(node.ref)].vertex : -1;
+        for (int32_t i = 0; i < d;) {
+            // The fan from sector i: up to the next cut half-edge (all the way round if none).
+            const int32_t begin = first < 0 ? 0 : (first + i) % d;
+            int32_t count = 1;
+            while (count < d && !(first >= 0 && is_cut(layout, r.at(v, (begin + count) % d)))) ++count;
+            const int32_t h0 = r.at(v, begin);
+            int32_t q;
+            if (first < 0)
+                q = 4 + (node.kind == NodeKind::singularity ? field.singularities[std::size_t(node.ref)].k : 0);
+            else if (outside_fan(layout, h0))
+                q = 0;
+            else if (vertex < 0)
+                q = 2;
+            else {
+                Vec2 p = half_edge_point(layout, h0, 1) - half_edge_point(layout, h0, 0);
+                q = fan_quarters(field, corners_by_vertex, vertex, std::atan2(p.y, p.x));
+            }
+            angle.assign(std::size_t(count), 0);
+            share.assign(std::size_t(count), 0);
+            for (int32_t k = 0; k < count; ++k)
+                angle[std::size_t(k)] = sector_angle(layout, r.at(v, (begin + k) % d), r.at(v, (begin + k + 1) % d));
+            apportion(angle.data(), count, q, q > 0 && count <= q ? 1 : 0, share.data());
+            for (int32_t k = 0; k < count; ++k)
+                layout.sector_quarters[std::size_t(r.at(v, (begin + k) % d))] = int8_t(share[std::size_t(k)]);
+            i += count;
+        }
+    }
+}
+
+void absorb_sectors(Layout& layout, int32_t arc, int32_t pred_from, int32_t pred_to) {
+    auto& q = layout.sector_quarters;
+    const int32_t h = 2 * arc;
+    if (pred_from != h) q[std::size_t(pred_from)] = int8_t(q[std::size_t(pred_from)] + q[std::size_t(h)]);
+    if (pred_to != h + 1) q[std::size_t(pred_to)] = int8_t(q[std::size_t(pred_to)] + q[std::size_t(h + 1)]);
+}
+
+}  // namespace crossblock
