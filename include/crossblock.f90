@@ -1435,8 +1435,9 @@ contains
   ! (C's 0-based index + 1); see the conventions at the top of this module.
 
   ! How many nodes, arcs and blocks the layout has, how many separatrices were traced (the
-  ! separatrix numbers of refs run up to it; a few, withdrawn along a boundary, are no arc),
-  ! and how many stop on another (T-junctions). 0 each on failure.
+  ! separatrix numbers of refs run up to it; a few are no arc: withdrawn along a boundary or
+  ! another trace, or giving way to a narrow-block snap), and how many stop on another
+  ! (T-junctions). 0 each on failure.
   subroutine cbf_result_layout_counts(res, nodes, arcs, blocks, separatrices, t_junctions, ierr)
     type(cbf_result), intent(in) :: res
     integer, intent(out), optional :: nodes, arcs, blocks, separatrices, t_junctions
@@ -1529,7 +1530,8 @@ contains
   ! The arcs along side `side` (1 to 4) of block `block`, in order, copied: arcs(:) their
   ! numbers, reversed(:) true where the side runs the arc from its `to` to its `from`. The
   ! side's nodes are the first arc's start and every arc's end; those strictly inside the
-  ! side are T-junctions or landing points of a neighbour. On failure both are empty.
+  ! side are no corners of this block (T-junctions, landing points, and where blocks merged
+  ! also singular points and field corners). On failure both are empty.
   subroutine cbf_result_block_side(res, block, side, arcs, reversed, ierr)
     type(cbf_result), intent(in) :: res
     integer, intent(in) :: block, side

@@ -424,9 +424,10 @@ cb_status cb_result_crosses(const cb_result* r, const double** theta, const doub
  * the domain into blocks, each a topological quad. Any out pointer may be NULL; on failure
  * the outs are left unchanged. Indices are 0-based; an index out of range is CB_ERR_USAGE.
  *   layout_counts: the nodes, arcs and blocks; the separatrices traced (separatrix
- *     indices run below this; a few, withdrawn where they ran along a boundary, are no
- *     arc), and how many of them stop on another (T-junctions: partial contiguity, paper
- *     Fig. 20).
+ *     indices run below this; a few are no arc: withdrawn where they ran along a boundary
+ *     or another trace, or gave way to a narrow-block snap; the report's
+ *     layout.separatrices leaves those out), and how many stop on another (T-junctions:
+ *     partial contiguity, paper Fig. 20).
  *   layout_node i: its kind (CB_NODE_*), where it is (z = 0 in the plane), and ref as the
  *     kind says.
  *   layout_arc i: its kind (CB_ARC_*), ref (loop, feature or separatrix index), its end
@@ -436,8 +437,10 @@ cb_status cb_result_crosses(const cb_result* r, const double** theta, const doub
  *     from corners[s] to corners[(s + 1) % 4].
  *   block_side: the arcs along side s of a block, in order: n_arcs >= 1 entries, each
  *     2 * arc, or 2 * arc + 1 when the side runs the arc from `to` to `from`. The side's
- *     nodes are the first entry's start and every entry's end; those strictly inside the
- *     side are T-junctions or landing points of a neighbour, not corners of this block.
+ *     nodes are the first entry's start and every entry's end. Those strictly inside the
+ *     side are where the field goes straight on for this block: T-junctions and landing
+ *     points of a neighbour, and, where blocks merged or a star lost an arm, singular
+ *     points and field corners too. None is a corner of this block.
  */
 cb_status cb_result_layout_counts(const cb_result* r, int32_t* nodes, int32_t* arcs, int32_t* blocks,
                                   int32_t* separatrices, int32_t* t_junctions);

@@ -635,9 +635,7 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         run->target_size = o.size > 0 ? o.size : d.target_size;
         run->w1 = o.w1 >= 0 ? o.w1 : d.w1;
         run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
-        if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
-        if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
-        if (o.until >= CB_STAGE_LAYOUT) layout_stage(*run, o);
+        // Refused before any work: the stages up to the layout would run only to be dropped.
         if (o.until > CB_STAGE_LAYOUT) {
             char message[Failure::kMessageCapacity];
             std::snprintf(message, sizeof message,
@@ -646,6 +644,9 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
                           kStageNames[CB_STAGE_DIVISIONS], kVersionString);
             throw Failure(Status::not_implemented, {}, message);
         }
+        if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
+        if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
+        if (o.until >= CB_STAGE_LAYOUT) layout_stage(*run, o);
         run->total_ms = d.parse_ms + ms_since(start);
         r = run;
     });

@@ -245,9 +245,9 @@ TEST_CASE("layout pipeline: 500 seeded random domains with holes and features: v
     // Never an invalid layout: a layout keeps every promise, or the stage fails naming the block.
     CHECK(invalid == 0);
     CHECK(spirals == 0);
-    // Not yet every domain: 6 of these 500 fail (faces of 5, 6 or 12 corners the repairs do
-    // not reach; docs/layout.md). This bounds the failures until they are gone.
-    CHECK(failed * 100 <= runs * 2);
+    // Not yet every domain: 3 of these 500 fail, each at a face that lies on both sides of a
+    // separatrix (docs/layout.md). This bounds the failures until they are gone.
+    CHECK(failed * 100 <= runs);
 }
 
 TEST_CASE("layout pipeline: the same input gives the same layout, bit for bit") {

@@ -50,7 +50,8 @@ void write_field(const TriMesh& m, const CrossField& f, JsonWriter& json) {
 void write_layout(const Layout& l, JsonWriter& json) {
     const Separatrices& s = l.separatrices;
     json.begin_object("layout");
-    // A withdrawn trace runs along a boundary and is no arc: not a separatrix of the layout.
+    // A withdrawn trace (along a boundary or another trace, or a narrow snap's partner) is no
+    // arc: not a separatrix of the layout.
     json.integer("separatrices", int64_t(s.lines.size()) - s.withdrawn);
     json.integer("blocks", int64_t(l.blocks.size()));
     json.integer("t_junctions", s.t_junctions);

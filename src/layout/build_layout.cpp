@@ -23,7 +23,8 @@ Layout build_layout(const Domain& domain, const TriMesh& mesh, const CrossField&
 
     build_arc_graph(domain, mesh, field, layout, memory);
     assign_sector_quarters(field, layout, memory);
-    // Faces that are no blocks: first pairs that make one together, then corners moved.
+    // Faces that are no blocks: first arcs whose going brings them nearer four corners, then
+    // corners moved between them.
     {
         std::pmr::vector<uint8_t> arc_alive(layout.arcs.size(), 1, memory), node_alive(layout.nodes.size(), 1, memory);
         layout.repair_merges = merge_super_blocks(layout, arc_alive, node_alive, memory, true);

@@ -16,8 +16,9 @@ namespace crossblock {
 // corner is where the cross-field turns a quarter between two arcs, a side vertex where it
 // goes straight on (layout/sectors.hpp counts them from the field's corners and singular
 // points, so a corner need not look like 90 degrees). Faces that are not blocks are repaired
-// where the repair is exact: two that make one block together merge (the arc between them
-// goes), then corners move between neighbours of too many and too few (move_corners.hpp).
+// where a repair brings them nearer four corners: an arc beside one goes when the union is
+// nearer (super_blocks.hpp), then corners move between neighbours of too many and too few
+// (move_corners.hpp).
 // Then super-blocks (§7): an interior arc whose two blocks together make a valid block, with
 // the joined sectors within 45 degrees of what they count, is removed, greedily in a
 // deterministic order, until none can be. Throws Failure(Status::stage) naming the first

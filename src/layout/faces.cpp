@@ -60,14 +60,9 @@ Vec2 half_edge_point(const Layout& layout, int32_t h, int32_t i) {
                                  : arc_point(layout, a, i);
 }
 
-double face_angle(const Layout& layout, int32_t h_in, int32_t h_out) {
-    if ((h_in ^ 1) == h_out) return 2 * kPi;  // round the tip of a dangling arc
-    // The face's sector runs counter-clockwise from h_out to the way back along h_in.
-    double a = leaving_angle(layout, h_in ^ 1, 1) - leaving_angle(layout, h_out, 1);
-    while (a <= 0) a += 2 * kPi;
-    while (a > 2 * kPi) a -= 2 * kPi;
-    return a;
-}
+// The face's sector runs counter-clockwise from h_out to the way back along h_in (all the
+// way round the tip of a dangling arc).
+double face_angle(const Layout& layout, int32_t h_in, int32_t h_out) { return sector_angle(layout, h_out, h_in ^ 1); }
 
 double sector_angle(const Layout& layout, int32_t h, int32_t g) {
     if (g == h) return 2 * kPi;

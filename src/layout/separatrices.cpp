@@ -340,7 +340,7 @@ private:
                 if (la.end == SeparatrixEnd::withdrawn || la.end == SeparatrixEnd::joined || la.points.size() < 2)
                     continue;
                 if (la.source == SeparatrixSource::singularity && la.source_index == s) continue;
-                if (la.end == SeparatrixEnd::singularity && la.end_ref == s) continue;
+                if (la.end == SeparatrixEnd::singularity) continue;  // a snap is final
                 // Side by side for a while: not a trace that starts next to s (from a corner
                 // s hugs, say). Two singular points may be closer.
                 const double apart = la.source == SeparatrixSource::singularity ? 2.5 * reach : 3 * reach;
@@ -348,6 +348,7 @@ private:
                 int32_t segment = -1;
                 double param = 0;
                 if (!(distance_to_path(la, c, segment, param) < reach)) continue;
+                const Vec2 past = la.points[std::size_t(segment) + 1] - la.points[std::size_t(segment)];
                 int32_t partner = -1;
                 double nearest = reach;
                 for (int32_t b = 0; b < lines; ++b) {
@@ -359,7 +360,6 @@ private:
                     int32_t seg_b;
                     double param_b;
                     // Head-on: b leaves s the way a comes past it.
-                    const Vec2 past = la.points[std::size_t(segment) + 1] - la.points[std::size_t(segment)];
                     if (!(dot(past, unit(lb.direction)) < -std::cos(kPi / 4) * norm(past))) continue;
                     const double r = distance_to_path(lb, la.points.front(), seg_b, param_b);
                     if (r < nearest && side_by_side(la, segment, lb, 2 * reach)) nearest = r, partner = b;
@@ -371,7 +371,8 @@ private:
         return false;
     }
 
-    // The straight walk from p (in triangle t) to q crosses no path but those of lines a and b.
+    // The straight walk from p (in triangle t) to q stays in the domain and crosses no path but
+    // those of lines a and b.
     bool clear_path(int32_t t, Vec2 p, Vec2 q, int32_t a, int32_t b) {
         scratch_.clear();
         const SegmentWalk w = walk_segment(m_, f_.edges, t, p, q, &scratch_);

@@ -1,4 +1,4 @@
-// Separatrices of a cross-field traced over its triangulation: stars at singularities, corner directions, simultaneous fronts that stop on boundaries, singularities and each other (paper §5.1, §7).
+// Separatrices of a cross-field traced over its triangulation: stars at singularities, corner directions, simultaneous fronts that stop on boundaries and on each other, narrow pairs snapped (paper §5.1, §7).
 #pragma once
 #include <cstdint>
 #include <memory_resource>
@@ -31,9 +31,10 @@ enum class SeparatrixEnd : uint8_t {
                   // [end_segment], [end_segment + 1]), end_param along it: partial contiguity
     length_limit, // longer than SeparatrixOptions::max_length: a spiral, cut (counted)
     withdrawn,    // ran along a loop, a feature or another separatrix and met it at under
-                  // SeparatrixOptions::shallow_landing: in the continuous field it is that
-                  // curve, so it is no arc of the layout; points holds only its start, and
-                  // the traces that had stopped on it went on
+                  // SeparatrixOptions::shallow_landing (in the continuous field it is that
+                  // curve), or gave way to a trace snapped onto its singular point: no arc of
+                  // the layout; points holds only its start, and the traces that had stopped
+                  // on it went on
 };
 
 struct Separatrix {
@@ -73,7 +74,9 @@ struct Separatrices {
 
 // Traces every separatrix of the field (the stage's data in field/cross_field.hpp). All fronts
 // advance together in arc length, one step at a time, the shortest front first (ties by index),
-// so which one stops at a meeting depends on the geometry, not on the order of emission.
+// so which one stops at a meeting depends on the geometry, not on the order of emission. Then
+// narrow pairs are snapped one at a time; the traces a snap or a withdrawal sets going again
+// advance from where they stood, after the others have finished.
 // Deterministic; every container lives on memory. Throws Failure(Status::internal) if a
 // trace leaves the mesh, std::bad_alloc when memory runs out.
 Separatrices trace_separatrices(const TriMesh& mesh, const CrossField& field, const SeparatrixOptions& options,

@@ -53,6 +53,12 @@ void dissolve(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::ve
     node_alive[std::size_t(n)] = 0;
 }
 
+// How far a face is from a block: corners off four, a bad turn worse than any count.
+int32_t defect(int32_t corners, int32_t bad) { return bad > 0 ? 1000 : corners > 4 ? corners - 4 : 4 - corners; }
+int32_t defect(const FaceSet& f, int32_t c) {
+    return f.holes[std::size_t(c)] > 0 ? 1000 : defect(f.corners[std::size_t(c)], f.bad_turns[std::size_t(c)]);
+}
+
 // A face's turn from h_in to h_out spans its quarter count to within 45 degrees.
 bool turn_looks_right(const Layout& layout, int32_t h_in, int32_t h_out) {
     const double quarters = face_angle(layout, h_in, h_out) / (kPi / 2);
@@ -73,8 +79,11 @@ int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive,
         changed = false;
         for (int32_t a = 0; a < int32_t(layout.arcs.size()); ++a) {
             if (!arc_alive[std::size_t(a)] || layout.arcs[std::size_t(a)].kind != ArcKind::interior) continue;
+            // A loop of one arc: its sectors would fold into themselves.
+            if (layout.arcs[std::size_t(a)].from == layout.arcs[std::size_t(a)].to) continue;
             const int32_t fa = faces.face_of[2 * std::size_t(a)], fb = faces.face_of[2 * std::size_t(a) + 1];
             if (fa == fb || !faces.inside[std::size_t(fa)] || !faces.inside[std::size_t(fb)]) continue;
+            if (repair && faces.holes[std::size_t(fa)] + faces.holes[std::size_t(fb)] > 0) continue;
             const bool both_blocks = faces.valid_block(fa) && faces.valid_block(fb);
             if (both_blocks == repair) continue;
             // The union's boundary: fa after the arc, then fb after its twin.
@@ -112,7 +121,12 @@ int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive,
                 if (h == pred_from || h == pred_to)
                     shaped = shaped && turn_looks_right(layout, union_cycle[(i + union_cycle.size() - 1) % union_cycle.size()], h);
             }
-            if (corners != 4 || bad != 0 || !shaped) {
+            // Merging blocks must give a block that looks like one; a repair must bring the
+            // faces nearer four corners (a 2-corner lens into a 6-corner face, 3 into 5), and
+            // may leave a side that bends by more than 45 degrees.
+            const bool take = repair ? defect(corners, bad) < defect(faces, fa) + defect(faces, fb)
+                                     : corners == 4 && bad == 0 && shaped;
+            if (!take) {
                 layout.sector_quarters[std::size_t(pred_to)] = keep_to;
                 layout.sector_quarters[std::size_t(pred_from)] = keep_from;
                 continue;

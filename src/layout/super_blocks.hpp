@@ -15,8 +15,10 @@ namespace crossblock {
 // arcs becoming one (appended; the old ones die). Returns the arcs removed.
 //
 // With `repair`, the arcs taken are instead those with a face on either side that is not a
-// block: a face of 3 corners beside one of 5 (the two halves of a +1/-1 pair of the field
-// that a separatrix runs between) is one block once the arc between them goes.
+// block, where the union is nearer four corners than the two faces together (|corners - 4|
+// summed; a bad turn or a hole counts as far): a face of 3 corners beside one of 5 (the two
+// halves of a +1/-1 pair of the field that a separatrix runs between) becomes one block, a
+// lens of two arcs between the same two nodes goes into its neighbour.
 int32_t merge_super_blocks(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::vector<uint8_t>& node_alive,
                            std::pmr::memory_resource* memory, bool repair = false);
 
