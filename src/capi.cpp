@@ -19,9 +19,8 @@
 #include "io/mesh_files.hpp"
 #include "io/report.hpp"
 #include "io/svg.hpp"
-#include "layout/build_layout.hpp"
 #include "layout/layout.hpp"
-#include "layout/separatrices.hpp"
+#include "layout/layout_stage.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/triangulate.hpp"
 
@@ -594,13 +593,12 @@ void field_stage(cb_result& r, const cb_options& o) {
 }
 
 // Separatrices traced over the field, then the blocks they cut (paper §5, §7). An invalid
-// layout is a Failure(Status::stage) from build_layout, never a result.
+// layout is a Failure(Status::stage), never a result.
 void layout_stage(cb_result& r, const cb_options& o) {
     Clock::time_point start = Clock::now();
-    Separatrices traced = trace_separatrices(*r.trimesh, *r.field, SeparatrixOptions{}, &r.ctx->arena);
     void* p = r.ctx->arena.allocate(sizeof(Layout), alignof(Layout));
     r.layout = new (p) Layout(
-        build_layout(r.geometry->domain, *r.trimesh, *r.field, std::move(traced), &r.ctx->arena));
+        compute_layout(r.geometry->domain, *r.trimesh, *r.field, SeparatrixOptions{}, &r.ctx->arena));
     r.stage = CB_STAGE_LAYOUT;
     r.layout_ms = ms_since(start);
     if (!progress(o, CB_STAGE_LAYOUT, 1.0))

@@ -2463,7 +2463,8 @@ TEST_CASE("capi: the report's layout agrees with the accessors") {
         for (const char* key : {"layout{}", "layout.separatrices", "layout.blocks", "layout.t_junctions",
                                 "layout.spirals_cut", "layout.blocks_valid", "layout.nodes", "layout.arcs",
                                 "layout.withdrawn", "layout.narrow_snaps", "layout.merged_arcs",
-                                "layout.repair_merges", "layout.moved_corners", "layout.min_corner_angle_deg", "timings_ms.layout", "field{}",
+                                "layout.repair_merges", "layout.moved_corners", "layout.snaps_dropped",
+                                "layout.min_corner_angle_deg", "timings_ms.layout", "field{}",
                                 "triangulation{}"})
             CHECK_MESSAGE(j.has(key), key << " missing in " << json);
         for (const char* key : {"divisions{}", "mesh{}", "timings_ms.divisions"})

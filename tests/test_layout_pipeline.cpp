@@ -15,7 +15,7 @@
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
-#include "layout/build_layout.hpp"
+#include "layout/layout_stage.hpp"
 #include "layout/faces.hpp"
 #include "layout/separatrices.hpp"
 #include "mesh/triangulate.hpp"
@@ -56,9 +56,7 @@ struct Run {
             fo.w1 = domain.w1;
             fo.w2 = domain.w2;
             field.emplace(crossblock::compute_cross_field(domain, *mesh, metric, fo, &arena));
-            crossblock::Separatrices lines =
-                crossblock::trace_separatrices(*mesh, *field, crossblock::SeparatrixOptions{}, &arena);
-            layout.emplace(crossblock::build_layout(domain, *mesh, *field, std::move(lines), &arena));
+            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
         } catch (const Failure& f) {
             error = f.message();
         }
@@ -177,6 +175,7 @@ TEST_CASE("layout pipeline: known shapes give their block counts at two mesh siz
             // The known shapes need no repair.
             CHECK(r.layout->repair_merges == 0);
             CHECK(r.layout->moved_corners == 0);
+            CHECK_FALSE(r.layout->snaps_dropped);
         }
     }
 }
@@ -197,10 +196,10 @@ TEST_CASE("layout pipeline: rotated and scaled copies of the known shapes give t
     }
 }
 
-TEST_CASE("layout pipeline: 500 seeded random domains with holes and features: valid layouts or precise errors") {
+TEST_CASE("layout pipeline: 500 seeded random domains with holes and features give valid layouts") {
     cbtest::Rng rng(777);
     int32_t runs = 0, failed = 0, invalid = 0, spirals = 0;
-    int64_t blocks = 0, lines = 0, withdrawn = 0, snaps = 0, t_junctions = 0, repairs = 0, moved = 0;
+    int64_t blocks = 0, lines = 0, withdrawn = 0, snaps = 0, t_junctions = 0, repairs = 0, moved = 0, dropped = 0;
     double min_corner = kPi;
     std::string first_failure, first_problem;
     for (int k = 0; k < 500; ++k) {
@@ -234,20 +233,21 @@ TEST_CASE("layout pipeline: 500 seeded random domains with holes and features: v
         t_junctions += l.separatrices.t_junctions;
         repairs += l.repair_merges;
         moved += l.moved_corners;
+        dropped += l.snaps_dropped;
         if (!l.blocks.empty()) min_corner = std::min(min_corner, l.min_corner_angle);
     }
     MESSAGE(runs << " random domains: " << runs - failed << " layouts, " << blocks << " blocks, " << lines
                  << " separatrices (" << withdrawn << " withdrawn, " << snaps << " narrow snaps, " << t_junctions
                  << " T-junctions); repairs: " << repairs << " merges, " << moved
-                 << " moved corners; smallest block corner " << min_corner * 180 / kPi << " degrees");
+                 << " moved corners; " << dropped << " built again without narrow snaps; smallest block corner " << min_corner * 180 / kPi << " degrees");
     if (!first_failure.empty()) MESSAGE(first_failure);
     if (!first_problem.empty()) MESSAGE(first_problem);
     // Never an invalid layout: a layout keeps every promise, or the stage fails naming the block.
     CHECK(invalid == 0);
     CHECK(spirals == 0);
-    // Not yet every domain: 3 of these 500 fail, each at a face that lies on both sides of a
-    // separatrix (docs/layout.md). This bounds the failures until they are gone.
-    CHECK(failed * 100 <= runs);
+    CHECK(failed == 0);
+    // The fallback without narrow snaps is the exception.
+    CHECK(dropped * 50 <= runs);
 }
 
 TEST_CASE("layout pipeline: the same input gives the same layout, bit for bit") {

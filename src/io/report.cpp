@@ -64,6 +64,7 @@ void write_layout(const Layout& l, JsonWriter& json) {
     json.integer("merged_arcs", l.merged_arcs);
     json.integer("repair_merges", l.repair_merges);
     json.integer("moved_corners", l.moved_corners);
+    json.boolean("snaps_dropped", l.snaps_dropped);
     json.number("min_corner_angle_deg", l.min_corner_angle * 180 / kPi);
     json.end_object();
 }
