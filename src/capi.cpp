@@ -763,19 +763,30 @@ cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neigh
 
 namespace {
 
-// The field of a result, or a usage error naming the call.
-const CrossField* field_of(const cb_result* r, const char* what, cb_status* status) {
+// The part of a result a call reads (its cross-field, its layout), or a usage error naming
+// the call and what is missing before which stage.
+template <class Part>
+const Part* part_of(const cb_result* r, Part* cb_result::*part, const char* what, const char* missing,
+                    cb_status* status) {
     if (!r) {
         *status = CB_ERR_USAGE;
         return nullptr;
     }
-    if (!r->field) {
+    if (!(r->*part)) {
         char message[128];
-        std::snprintf(message, sizeof message, "%s: the result has no cross-field before the field stage", what);
+        std::snprintf(message, sizeof message, "%s: the result has no %s", what, missing);
         *status = usage(r->ctx, message);
         return nullptr;
     }
-    return r->field;
+    return r->*part;
+}
+
+const CrossField* field_of(const cb_result* r, const char* what, cb_status* status) {
+    return part_of(r, &cb_result::field, what, "cross-field before the field stage", status);
+}
+
+const Layout* layout_of(const cb_result* r, const char* what, cb_status* status) {
+    return part_of(r, &cb_result::layout, what, "layout before the layout stage", status);
 }
 
 // whole is what holds the things: the "field" (singularities, corners) or the "layout" (nodes, ...).
@@ -844,25 +855,6 @@ cb_status cb_result_crosses(const cb_result* r, const double** theta, const doub
     if (n_vertices) *n_vertices = int32_t(f->theta.size());
     return CB_OK;
 }
-
-namespace {
-
-// The layout of a result, or a usage error naming the call.
-const Layout* layout_of(const cb_result* r, const char* what, cb_status* status) {
-    if (!r) {
-        *status = CB_ERR_USAGE;
-        return nullptr;
-    }
-    if (!r->layout) {
-        char message[128];
-        std::snprintf(message, sizeof message, "%s: the result has no layout before the layout stage", what);
-        *status = usage(r->ctx, message);
-        return nullptr;
-    }
-    return r->layout;
-}
-
-}  // namespace
 
 cb_status cb_result_layout_counts(const cb_result* r, int32_t* nodes, int32_t* arcs, int32_t* blocks,
                                   int32_t* separatrices, int32_t* t_junctions) {

@@ -2034,34 +2034,45 @@ TEST_CASE("capi: the SVG of a large field draws a subset of the crosses and no t
     CHECK(path_with_stroke(svg, "#d5dde6").empty());  // the faint triangles are left out
 }
 
-TEST_CASE("capi: the progress callback sees the field stage, and can cancel after it") {
-    Context ctx;
-    cb_geometry* g = parse_ok(ctx, read_text(example_path("disk.cbg")));
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_FIELD;
-    struct Log {
-        int calls = 0, field_done = 0, cancel_at = -1;
-        static int32_t report(void* user, int32_t stage, double fraction) {
-            auto* l = static_cast<Log*>(user);
-            ++l->calls;
-            if (stage == CB_STAGE_FIELD && fraction == 1.0) ++l->field_done;
-            return l->calls == l->cancel_at ? 1 : 0;
-        }
-    } log;
-    o.progress = &Log::report;
-    o.progress_user = &log;
-    cb_result* r = nullptr;
-    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    CHECK(log.field_done == 1);
-    // Cancelling at the last call, the field's, gives no result.
-    Log last;
-    last.cancel_at = log.calls;
-    o.progress_user = &last;
-    r = reinterpret_cast<cb_result*>(&last);
-    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
-    CHECK(r == nullptr);
-    CHECK(contains(errmsg(ctx), "after field"));
+TEST_CASE("capi: the progress callback sees the field and layout stages, and can cancel after each") {
+    struct Case {
+        int32_t stage;
+        const char* name;
+        const char* file;
+    };
+    for (const Case& c : {Case{CB_STAGE_FIELD, "field", "disk.cbg"}, Case{CB_STAGE_LAYOUT, "layout", "lshape.cbg"}}) {
+        CAPTURE(c.name);
+        Context ctx;
+        cb_geometry* g = parse_ok(ctx, read_text(example_path(c.file)));
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = c.stage;
+        struct Log {
+            int32_t stage = 0;
+            int calls = 0, stage_done = 0, cancel_at = -1;
+            static int32_t report(void* user, int32_t stage, double fraction) {
+                auto* l = static_cast<Log*>(user);
+                ++l->calls;
+                if (stage == l->stage && fraction == 1.0) ++l->stage_done;
+                return l->calls == l->cancel_at ? 1 : 0;
+            }
+        } log;
+        log.stage = c.stage;
+        o.progress = &Log::report;
+        o.progress_user = &log;
+        cb_result* r = nullptr;
+        REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+        CHECK(log.stage_done == 1);
+        // Cancelling at the last call, the stage's own, gives no result.
+        Log last;
+        last.stage = c.stage;
+        last.cancel_at = log.calls;
+        o.progress_user = &last;
+        r = reinterpret_cast<cb_result*>(&last);
+        CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
+        CHECK(r == nullptr);
+        CHECK(contains(errmsg(ctx), std::string("cancelled by the progress callback after ") + c.name));
+    }
 }
 
 // ==========================================================================================
@@ -2624,34 +2635,6 @@ TEST_CASE("capi: VTK at the layout stage: a poly-line per arc, a vertex per node
     }
 }
 
-TEST_CASE("capi: the progress callback sees the layout stage, and can cancel after it") {
-    Context ctx;
-    cb_geometry* g = parse_ok(ctx, read_text(example_path("lshape.cbg")));
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_LAYOUT;
-    struct Log {
-        int calls = 0, layout_done = 0, cancel_at = -1;
-        static int32_t report(void* user, int32_t stage, double fraction) {
-            auto* l = static_cast<Log*>(user);
-            ++l->calls;
-            if (stage == CB_STAGE_LAYOUT && fraction == 1.0) ++l->layout_done;
-            return l->calls == l->cancel_at ? 1 : 0;
-        }
-    } log;
-    o.progress = &Log::report;
-    o.progress_user = &log;
-    cb_result* r = nullptr;
-    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    CHECK(log.layout_done == 1);
-    Log last;
-    last.cancel_at = log.calls;
-    o.progress_user = &last;
-    r = reinterpret_cast<cb_result*>(&last);
-    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_CANCELLED);
-    CHECK(r == nullptr);
-    CHECK(contains(errmsg(ctx), "cancelled by the progress callback after layout"));
-}
 
 TEST_CASE("capi: the layout is deterministic, in one context or two") {
     Context one, two;
