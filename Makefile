@@ -151,14 +151,15 @@ bench: $(BENCH)
 DEMO_INPUT := examples/geometries/naca0012.cbg
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
-	$(CLI) --until layout --svg --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
+	$(CLI) --until divisions --svg --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
 	@echo
-	@echo "demo: $(DEMO_INPUT) validated, triangulated, given its cross-field and cut into blocks (the stages after layout are not implemented yet)"
-	@echo "  picture: $(BUILD)/demo/naca0012.svg (the blocks, the separatrices between them, singularities and corners)"
-	@echo "  layout:  $(BUILD)/demo/naca0012.vtk (legacy VTK: a poly-line per arc, a vertex per node)"
+	@echo "demo: $(DEMO_INPUT) validated, triangulated, given its cross-field, cut into blocks and given division numbers (the mesh stage is not implemented yet)"
+	@echo "  picture: $(BUILD)/demo/naca0012.svg (the blocks, the separatrices between them, singularities and corners, each arc's (target, divisions))"
+	@echo "  layout:  $(BUILD)/demo/naca0012.vtk (legacy VTK: a poly-line per arc with its divisions and target, a vertex per node)"
 	@echo "  report:  $(BUILD)/demo/naca0012.json"
 	@echo "  field:   singularities $$(grep -o '"negative": [0-9]*, "positive": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"poincare_hopf_ok": [a-z]*' $(BUILD)/demo/naca0012.json)"
 	@echo "  layout:  $$(grep -o '"blocks": [0-9]*, "t_junctions": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"blocks_valid": [a-z]*' $(BUILD)/demo/naca0012.json)"
+	@echo "  divisions: $$(grep -o '"segments": [0-9]*, "status": "[a-z]*", "objective": [0-9.e+-]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"transition_blocks": \[[0-9, ]*\]' $(BUILD)/demo/naca0012.json)"
 
 # --- fuzzing (clang, libFuzzer) -------------------------------------------------------------
 

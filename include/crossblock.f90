@@ -50,6 +50,9 @@
 !     cbf_result_block_side hands back the side's arcs(:) as arc numbers and a logical
 !     reversed(:) beside it (true where the side runs the arc from `to` to `from`), where C
 !     packs both into 2 * arc + reversed. The kinds stay the CB_NODE_* and CB_ARC_* values.
+!   - The divisions are 1-based the same way: cbf_result_segment_divisions takes an arc
+!     number, cbf_result_block_divisions a block number and gives n_sides(4) for its sides 1
+!     to 4 and a logical transition; the status stays a CB_DIVISIONS_* value.
 !   - Messages are the C library's: an index out of range is named as C's 0-based index.
 !   - Coordinates are real(c_double) arrays of shape (2, n) in Fortran order: xy(1, i) and
 !     xy(2, i) are x and y of point i; C's "n x 2 doubles, row-major" is exactly that
@@ -107,6 +110,7 @@ module crossblock
   public :: CB_FORMAT_AUTO, CB_FORMAT_CBG, CB_FORMAT_POLY
   public :: CB_NODE_SINGULARITY, CB_NODE_CORNER, CB_NODE_LANDING, CB_NODE_T_JUNCTION
   public :: CB_ARC_BOUNDARY, CB_ARC_FEATURE, CB_ARC_INTERIOR
+  public :: CB_DIVISIONS_OPTIMAL, CB_DIVISIONS_FEASIBLE
 
   ! The version of this module's header (cb_version_number_c() is the library's).
   integer(c_int32_t), parameter :: CB_VERSION_MAJOR = 0
@@ -162,6 +166,10 @@ module crossblock
   integer(c_int32_t), parameter :: CB_ARC_FEATURE = 1      ! a piece of feature ref
   integer(c_int32_t), parameter :: CB_ARC_INTERIOR = 2     ! a piece of separatrix ref
 
+  ! How the division search ended (cbf_result_divisions_summary).
+  integer(c_int32_t), parameter :: CB_DIVISIONS_OPTIMAL = 0   ! proved optimal: objective == bound
+  integer(c_int32_t), parameter :: CB_DIVISIONS_FEASIBLE = 1  ! a limit ended the search: the best found
+
   ! ------------------------------------------------------------------------- cb_options --
 
   ! struct cb_options, field for field. Fill it with cbf_options_init (or the raw
@@ -179,6 +187,8 @@ module crossblock
     integer(c_int64_t) :: max_vertices = 0        ! triangulation vertex budget
     type(c_funptr) :: progress = c_null_funptr    ! c_funloc of a cb_progress_fn, or null
     type(c_ptr) :: progress_user = c_null_ptr     ! passed to progress
+    integer(c_int64_t) :: max_division_nodes = 0  ! branch-and-bound node limit of the division search; default 200000
+    real(c_double) :: max_division_seconds = 0    ! > 0: wall-clock limit of that search; default 0, none
   end type cb_options
 
   ! ------------------------------------------------------------------------- callbacks --
@@ -239,6 +249,7 @@ module crossblock
   public :: cb_result_field_counts, cb_result_singularity, cb_result_field_corner, cb_result_crosses
   public :: cb_result_layout_counts, cb_result_layout_node, cb_result_layout_arc, cb_result_block, &
             cb_result_block_side
+  public :: cb_result_divisions_summary, cb_result_segment_divisions, cb_result_block_divisions
 
   interface
     ! --- version, status
@@ -605,6 +616,37 @@ module crossblock
       integer(c_int32_t), intent(inout) :: n_arcs
       integer(c_int32_t) :: status
     end function cb_result_block_side
+    ! The division numbers (from CB_STAGE_DIVISIONS on); status is a CB_DIVISIONS_* value.
+    function cb_result_divisions_summary(r, status, objective, bound, nodes, transition_blocks, zero_segments) &
+        bind(C, name="cb_result_divisions_summary") result(result_status)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), intent(inout) :: status
+      real(c_double), intent(inout) :: objective, bound
+      integer(c_int64_t), intent(inout) :: nodes
+      integer(c_int32_t), intent(inout) :: transition_blocks, zero_segments
+      integer(c_int32_t) :: result_status
+    end function cb_result_divisions_summary
+    ! arc is 0-based (segment i is arc i).
+    function cb_result_segment_divisions(r, arc, target, rounded, n) bind(C, name="cb_result_segment_divisions") &
+        result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: arc
+      real(c_double), intent(inout) :: target
+      integer(c_int32_t), intent(inout) :: rounded, n
+      integer(c_int32_t) :: status
+    end function cb_result_segment_divisions
+    ! block is 0-based; n_sides(s + 1) is C's n_sides[s], side s of cb_result_block_side.
+    function cb_result_block_divisions(r, block, n_sides, transition) bind(C, name="cb_result_block_divisions") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: block
+      integer(c_int32_t), intent(inout) :: n_sides(4)
+      integer(c_int32_t), intent(inout) :: transition
+      integer(c_int32_t) :: status
+    end function cb_result_block_divisions
   end interface
 
   ! The C library's strlen, to read NUL-terminated messages of any length.
@@ -650,6 +692,7 @@ module crossblock
   public :: cbf_result_field_counts, cbf_result_singularity, cbf_result_field_corner, cbf_result_crosses
   public :: cbf_result_layout_counts, cbf_result_layout_node, cbf_result_layout_arc, cbf_result_block, &
             cbf_result_block_side
+  public :: cbf_result_divisions_summary, cbf_result_segment_divisions, cbf_result_block_divisions
 
   ! Geometry text as one string (lines separated by new_line('a')) or as an array of lines
   ! (each trimmed; a fixed-length character array read from a namelist or a file works).
@@ -1561,5 +1604,82 @@ contains
     end if
     call finish(status, res%ctx, "cbf_result_block_side", ierr, res%ptr)
   end subroutine cbf_result_block_side
+
+  ! ---------------------------------------------------------------- the divisions --
+  ! From CB_STAGE_DIVISIONS on (CB_ERR_USAGE before): an integer number of mesh intervals per
+  ! segment (paper §7, Fig. 21, 22). A segment is a layout arc: segment i is arc i, 1-based
+  ! like every number here. Each block is an m x n grid (opposite sides sum alike) or a
+  ! transition block (each pair of opposite sides differs by one).
+
+  ! How the search ended: status (CB_DIVISIONS_OPTIMAL, or CB_DIVISIONS_FEASIBLE when
+  ! max_division_nodes or max_division_seconds stopped it), the objective (sum over segments
+  ! of |n - target| / max(target, 1)) and its proved lower bound, the branch-and-bound nodes
+  ! explored, and how many blocks are transition blocks and segments have n = 0. On failure
+  ! status = -1 and the rest 0.
+  subroutine cbf_result_divisions_summary(res, status, objective, bound, nodes, transition_blocks, &
+                                          zero_segments, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: status, transition_blocks, zero_segments
+    real(c_double), intent(out), optional :: objective, bound
+    integer(c_int64_t), intent(out), optional :: nodes
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: st, t, z, call_status
+    real(c_double) :: o, b
+    integer(c_int64_t) :: n
+    st = -1
+    o = 0
+    b = 0
+    n = 0
+    t = 0
+    z = 0
+    call_status = cb_result_divisions_summary(res%ptr, st, o, b, n, t, z)
+    if (present(status)) status = int(st)
+    if (present(objective)) objective = o
+    if (present(bound)) bound = b
+    if (present(nodes)) nodes = n
+    if (present(transition_blocks)) transition_blocks = int(t)
+    if (present(zero_segments)) zero_segments = int(z)
+    call finish(call_status, res%ctx, "cbf_result_divisions_summary", ierr, res%ptr)
+  end subroutine cbf_result_divisions_summary
+
+  ! Arc number `arc`: its target (the metric length of the arc, the ideal number of
+  ! intervals), that target rounded to the nearest integer, and n, the number solved for.
+  ! On failure target = 0, rounded = n = -1.
+  subroutine cbf_result_segment_divisions(res, arc, target, rounded, n, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: arc
+    real(c_double), intent(out), optional :: target
+    integer, intent(out), optional :: rounded, n
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: r, k, status
+    real(c_double) :: t
+    t = 0
+    r = -1
+    k = -1
+    status = cb_result_segment_divisions(res%ptr, int(arc - 1, c_int32_t), t, r, k)
+    if (present(target)) target = t
+    if (present(rounded)) rounded = int(r)
+    if (present(n)) n = int(k)
+    call finish(status, res%ctx, "cbf_result_segment_divisions", ierr, res%ptr)
+  end subroutine cbf_result_segment_divisions
+
+  ! Block number `block`: n_sides(s), the sum of n over the arcs of its side s (1 to 4, as
+  ! cbf_result_block_side), and whether it is a transition block. A grid block has
+  ! n_sides(1) == n_sides(3) and n_sides(2) == n_sides(4). On failure n_sides = -1 and
+  ! transition is false.
+  subroutine cbf_result_block_divisions(res, block, n_sides, transition, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: block
+    integer, intent(out), optional :: n_sides(4)
+    logical, intent(out), optional :: transition
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: sides(4), t, status
+    sides = -1
+    t = 0
+    status = cb_result_block_divisions(res%ptr, int(block - 1, c_int32_t), sides, t)
+    if (present(n_sides)) n_sides = int(sides)
+    if (present(transition)) transition = t /= 0
+    call finish(status, res%ctx, "cbf_result_block_divisions", ierr, res%ptr)
+  end subroutine cbf_result_block_divisions
 
 end module crossblock

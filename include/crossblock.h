@@ -179,6 +179,11 @@ typedef struct cb_options {
     int64_t max_vertices;        /* triangulation vertex budget (CB_ERR_LIMIT past it); default 50000000 */
     cb_progress_fn progress;     /* NULL: no progress reports; default NULL */
     void* progress_user;         /* passed to progress */
+    int64_t max_division_nodes;  /* branch-and-bound node limit of the division search, >= 1;
+                                    default 200000. A limit that ends the search gives the best
+                                    divisions found (CB_DIVISIONS_FEASIBLE), or CB_ERR_STAGE if
+                                    it came before any */
+    double max_division_seconds; /* > 0: wall-clock limit of that search, likewise; default 0, none */
 } cb_options;
 
 /*
@@ -301,11 +306,15 @@ typedef struct cb_result cb_result;
  * Runs the pipeline on g (validating it first if needed) up to options->until, and
  * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
  * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
- * result; in this version that is every stage after CB_STAGE_LAYOUT.
+ * result, before any work; in this version that is CB_STAGE_MESH (the default until):
+ * stop at CB_STAGE_DIVISIONS. Options out of range (max_division_nodes < 1,
+ * max_division_seconds < 0 or NaN, ...) are CB_ERR_USAGE, also before any work.
  * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE (e.g. the
- * layout stage found a block that is not a topological quad: the message names a point
- * inside it), CB_ERR_CANCELLED, CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a
- * cross-field that fails its Poincare-Hopf check is one).
+ * layout stage found a block that is not a topological quad, or no division numbers
+ * satisfy a chain of blocks even with transition blocks, or none was found before the
+ * division search's limit: the message names a point inside a block), CB_ERR_CANCELLED,
+ * CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a cross-field that fails its Poincare-Hopf
+ * check is one).
  */
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out);
 
@@ -331,7 +340,10 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
  * <polygon> filled in a light colour of its own, the interior arcs as thin dark lines, the
  * loops and features black and thicker, the singular points as dots (coloured as before),
  * the field's corners as small squares and the T-junctions and landing points as small
- * white circles.
+ * white circles. After CB_STAGE_DIVISIONS the same, and at the middle of each arc a
+ * <text> label "(target, n)" (the target with one decimal, as in the paper's Fig. 22);
+ * arcs with n = 0 dashed; each transition block outlined thick and hatched, the group of
+ * them titled with their indices.
  */
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
 
@@ -348,7 +360,9 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
  * VTK_VERTEX cell (type 1) per node in node order, on an end point of an arc at it (a node
  * on no arc, which a valid layout has not, gets a point of its own after the arcs'); cell
  * data "arc_kind" (CB_ARC_*) and "arc_ref", both -1 on node cells, and "node_kind"
- * (CB_NODE_*), -1 on arc cells. The MSH file stays the triangles.
+ * (CB_NODE_*), -1 on arc cells. From CB_STAGE_DIVISIONS on it also has the cell data
+ * "divisions" (int: the arc's n) and "target" (double: its target), both -1 on node cells.
+ * The MSH file stays the triangles.
  */
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length);
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length);
@@ -451,6 +465,38 @@ cb_status cb_result_layout_arc(const cb_result* r, int32_t i, int32_t* kind, int
 cb_status cb_result_block(const cb_result* r, int32_t i, int32_t corners[4], double* area);
 cb_status cb_result_block_side(const cb_result* r, int32_t block, int32_t side, const int32_t** arcs,
                                int32_t* n_arcs);
+
+/* How the division search ended (cb_result_divisions_summary). */
+#define CB_DIVISIONS_OPTIMAL 0   /* proved optimal: objective == bound (within 1e-9) */
+#define CB_DIVISIONS_FEASIBLE 1  /* max_division_nodes or max_division_seconds ended the
+                                    search: the best found, objective - bound its gap */
+
+/*
+ * The division numbers (from CB_STAGE_DIVISIONS on; CB_ERR_USAGE before): an integer n per
+ * segment, the number of mesh intervals along it (paper §7, Fig. 21, 22). A segment is a
+ * piece of a block side between two layout nodes, that is a layout arc: segment i is
+ * arc i of cb_result_layout_arc. Every block gets an m x n grid (opposite sides' n sum
+ * alike) or, where the grid templates of a chain of blocks conflict, the transition
+ * template (a 3-5 singularity pair inside: each pair of opposite sides differs by exactly
+ * one). n >= 1 on loops and features; an interior arc may get n = 0, which collapses a very
+ * thin block to a line. Any out pointer may be NULL; on failure the outs are left unchanged.
+ * Indices are 0-based; an index out of range is CB_ERR_USAGE.
+ *   divisions_summary: status (CB_DIVISIONS_*), the objective, sum over segments of
+ *     |n - target| / max(target, 1), a proved lower bound on it (== objective when optimal),
+ *     the branch-and-bound nodes explored, how many blocks are transition blocks, and how
+ *     many segments have n = 0.
+ *   segment_divisions arc: its target (the metric length of the arc, the integral of 1/h
+ *     along it: the ideal number of intervals), that target rounded to the nearest integer
+ *     (what each segment alone would get), and n, the number solved for.
+ *   block_divisions block: n_sides[s], the sum of n over the arcs of side s (0..3,
+ *     cb_result_block_side), and transition: 1 for a transition block, else 0. For a grid
+ *     block n_sides[0] == n_sides[2] and n_sides[1] == n_sides[3].
+ */
+cb_status cb_result_divisions_summary(const cb_result* r, int32_t* status, double* objective, double* bound,
+                                      int64_t* nodes, int32_t* transition_blocks, int32_t* zero_segments);
+cb_status cb_result_segment_divisions(const cb_result* r, int32_t arc, double* target, int32_t* rounded,
+                                      int32_t* n);
+cb_status cb_result_block_divisions(const cb_result* r, int32_t block, int32_t n_sides[4], int32_t* transition);
 
 #ifdef __cplusplus
 }

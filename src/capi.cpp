@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -11,6 +12,7 @@
 #include "core/constants.hpp"
 #include "core/failure.hpp"
 #include "core/version.hpp"
+#include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
@@ -47,6 +49,9 @@ static_assert(CB_NODE_SINGULARITY == int32_t(NodeKind::singularity) && CB_NODE_C
 static_assert(CB_ARC_BOUNDARY == int32_t(ArcKind::boundary) && CB_ARC_FEATURE == int32_t(ArcKind::feature) &&
                   CB_ARC_INTERIOR == int32_t(ArcKind::interior),
               "crossblock.h CB_ARC_* must match layout/layout.hpp");
+static_assert(CB_DIVISIONS_OPTIMAL == int32_t(DivisionStatus::optimal) &&
+                  CB_DIVISIONS_FEASIBLE == int32_t(DivisionStatus::feasible),
+              "crossblock.h CB_DIVISIONS_* must match divide/division_problem.hpp");
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "points are handed out as n x 2 doubles");
 static_assert(sizeof(TangentFrame) == 9 * sizeof(double), "frames are handed out as n x 9 doubles");
 
@@ -83,6 +88,8 @@ struct cb_result {
     double field_ms = 0;
     Layout* layout = nullptr;                 // from CB_STAGE_LAYOUT on
     double layout_ms = 0;
+    Divisions* divisions = nullptr;           // from CB_STAGE_DIVISIONS on
+    double divisions_ms = 0;
 };
 
 namespace {
@@ -285,6 +292,9 @@ cb_status cb_options_init(cb_options* options, size_t struct_size) {
     defaults.max_vertices = 50000000;
     defaults.progress = nullptr;
     defaults.progress_user = nullptr;
+    DivisionOptions division_defaults;
+    defaults.max_division_nodes = division_defaults.max_nodes;
+    defaults.max_division_seconds = division_defaults.max_seconds;
     // A caller compiled against a shorter struct gets only what it knows of.
     std::memcpy(options, &defaults, defaults.struct_size);
     return CB_OK;
@@ -605,6 +615,22 @@ void layout_stage(cb_result& r, const cb_options& o) {
         throw Failure(Status::cancelled, {}, "cancelled by the progress callback after layout");
 }
 
+// Integer division numbers on the layout's arcs, by exact branch and bound (paper §7). A
+// layout no template set fits is a Failure(Status::stage), never a result.
+void divisions_stage(cb_result& r, const cb_options& o) {
+    Clock::time_point start = Clock::now();
+    Metric metric(r.geometry->domain, o.size);  // the triangulation's metric, built the same way
+    DivisionOptions d;
+    d.max_nodes = o.max_division_nodes;
+    d.max_seconds = o.max_division_seconds;
+    void* p = r.ctx->arena.allocate(sizeof(Divisions), alignof(Divisions));
+    r.divisions = new (p) Divisions(compute_divisions(*r.layout, metric, d, &r.ctx->arena));
+    r.stage = CB_STAGE_DIVISIONS;
+    r.divisions_ms = ms_since(start);
+    if (!progress(o, CB_STAGE_DIVISIONS, 1.0))
+        throw Failure(Status::cancelled, {}, "cancelled by the progress callback after divisions");
+}
+
 }  // namespace
 
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
@@ -619,6 +645,10 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
     if (o.smooth_iterations < 0 || !(o.size >= 0) || !(o.min_angle_deg > 0 && o.min_angle_deg < 60) ||
         o.max_vertices < 3)
         return usage(ctx, "cb_decompose: an option is out of range");
+    if (o.max_division_nodes < 1)
+        return usage(ctx, "cb_decompose: options->max_division_nodes must be >= 1");
+    if (!(o.max_division_seconds >= 0))
+        return usage(ctx, "cb_decompose: options->max_division_seconds must be >= 0 (0: no limit)");
     Clock::time_point start = Clock::now();
     cb_result* r = nullptr;
     cb_status s = guarded(ctx, [&] {
@@ -633,18 +663,19 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         run->target_size = o.size > 0 ? o.size : d.target_size;
         run->w1 = o.w1 >= 0 ? o.w1 : d.w1;
         run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
-        // Refused before any work: the stages up to the layout would run only to be dropped.
-        if (o.until > CB_STAGE_LAYOUT) {
+        // Refused before any work: the stages up to the divisions would run only to be dropped.
+        if (o.until > CB_STAGE_DIVISIONS) {
             char message[Failure::kMessageCapacity];
             std::snprintf(message, sizeof message,
                           "the %s stage is not implemented in crossblock %s (stop at the "
-                          "layout stage: until = CB_STAGE_LAYOUT, or --until layout)",
-                          kStageNames[CB_STAGE_DIVISIONS], kVersionString);
+                          "divisions stage: until = CB_STAGE_DIVISIONS, or --until divisions)",
+                          kStageNames[CB_STAGE_MESH], kVersionString);
             throw Failure(Status::not_implemented, {}, message);
         }
         if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
         if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
         if (o.until >= CB_STAGE_LAYOUT) layout_stage(*run, o);
+        if (o.until >= CB_STAGE_DIVISIONS) divisions_stage(*run, o);
         run->total_ms = d.parse_ms + ms_since(start);
         r = run;
     });
@@ -683,6 +714,8 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
         run.field_ms = r->field_ms;
         run.layout = r->layout;
         run.layout_ms = r->layout_ms;
+        run.divisions = r->divisions;
+        run.divisions_ms = r->divisions_ms;
         write_report(run, out);
     });
 }
@@ -691,7 +724,7 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
     return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
         if (r->layout)
-            write_layout_svg(r->geometry->domain, *r->trimesh, *r->field, *r->layout, out);
+            write_layout_svg(r->geometry->domain, *r->trimesh, *r->field, *r->layout, r->divisions, out);
         else if (r->field)
             write_field_svg(r->geometry->domain, *r->trimesh, *r->field, out);
         else if (r->trimesh)
@@ -730,8 +763,9 @@ cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length) {
     // At the layout stage the picture a viewer wants is the layout's arcs and nodes.
     if (r && r->layout)
-        return render(r->ctx, vtk, length, "cb_result_vtk: vtk is NULL",
-                      [&](std::pmr::string& out) { write_layout_vtk(r->geometry->domain, *r->layout, out); });
+        return render(r->ctx, vtk, length, "cb_result_vtk: vtk is NULL", [&](std::pmr::string& out) {
+            write_layout_vtk(r->geometry->domain, *r->layout, r->divisions, out);
+        });
     return mesh_file(r, vtk, length, "cb_result_vtk",
                      [](const Domain& d, const TriMesh& m, const CrossField* f, std::pmr::string& out) {
                          write_trimesh_vtk(d, m, f, out);
@@ -787,6 +821,10 @@ const CrossField* field_of(const cb_result* r, const char* what, cb_status* stat
 
 const Layout* layout_of(const cb_result* r, const char* what, cb_status* status) {
     return part_of(r, &cb_result::layout, what, "layout before the layout stage", status);
+}
+
+const Divisions* divisions_of(const cb_result* r, const char* what, cb_status* status) {
+    return part_of(r, &cb_result::divisions, what, "divisions before the divisions stage", status);
 }
 
 // whole is what holds the things: the "field" (singularities, corners) or the "layout" (nodes, ...).
@@ -936,5 +974,55 @@ cb_status cb_result_block_side(const cb_result* r, int32_t block, int32_t side, 
     const LayoutBlock& b = l->blocks[std::size_t(block)];
     if (arcs) *arcs = l->block_arcs.data() + b.first + b.side_start[side];
     if (n_arcs) *n_arcs = b.side_start[side + 1] - b.side_start[side];
+    return CB_OK;
+}
+
+cb_status cb_result_divisions_summary(const cb_result* r, int32_t* status, double* objective, double* bound,
+                                      int64_t* nodes, int32_t* transition_blocks, int32_t* zero_segments) {
+    cb_status s = CB_OK;
+    const Divisions* d = divisions_of(r, "cb_result_divisions_summary", &s);
+    if (!d) return s;
+    clear_error(r->ctx);
+    if (status) *status = int32_t(d->status);
+    if (objective) *objective = d->objective;
+    if (bound) *bound = d->bound;
+    if (nodes) *nodes = d->nodes;
+    if (transition_blocks) *transition_blocks = int32_t(d->transition_blocks.size());
+    if (zero_segments) *zero_segments = d->zero_segments;
+    return CB_OK;
+}
+
+cb_status cb_result_segment_divisions(const cb_result* r, int32_t arc, double* target, int32_t* rounded,
+                                      int32_t* n) {
+    cb_status s = CB_OK;
+    const Divisions* d = divisions_of(r, "cb_result_segment_divisions", &s);
+    if (!d) return s;
+    if (arc < 0 || std::size_t(arc) >= d->n.size())
+        return index_error(r, "cb_result_segment_divisions", arc, d->n.size(), "arcs", "layout");
+    clear_error(r->ctx);
+    double t = d->target[std::size_t(arc)];
+    if (target) *target = t;
+    if (rounded) *rounded = int32_t(std::lround(t));
+    if (n) *n = d->n[std::size_t(arc)];
+    return CB_OK;
+}
+
+cb_status cb_result_block_divisions(const cb_result* r, int32_t block, int32_t n_sides[4], int32_t* transition) {
+    cb_status s = CB_OK;
+    const Divisions* d = divisions_of(r, "cb_result_block_divisions", &s);
+    if (!d) return s;
+    const Layout& l = *r->layout;  // the divisions are the layout's
+    if (block < 0 || std::size_t(block) >= l.blocks.size())
+        return index_error(r, "cb_result_block_divisions", block, l.blocks.size(), "blocks", "layout");
+    clear_error(r->ctx);
+    const LayoutBlock& b = l.blocks[std::size_t(block)];
+    if (n_sides)
+        for (int side = 0; side < 4; ++side) {
+            int32_t sum = 0;
+            for (int32_t e = b.side_start[side]; e < b.side_start[side + 1]; ++e)
+                sum += d->n[std::size_t(l.block_arcs[std::size_t(b.first + e)] >> 1)];
+            n_sides[side] = sum;
+        }
+    if (transition) *transition = d->transition[std::size_t(block)] ? 1 : 0;
     return CB_OK;
 }

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -860,6 +861,8 @@ TEST_CASE("capi: cb_options_init fills the struct the caller knows, and no more"
     CHECK(o.max_vertices == 50000000);
     CHECK((o.progress == nullptr));  // parenthesised: doctest cannot print a function pointer
     CHECK(o.progress_user == nullptr);
+    CHECK(o.max_division_nodes == 200000);
+    CHECK(o.max_division_seconds == 0);
 
     // Every possible struct size, older (shorter) and newer (longer) than this header's.
     constexpr std::size_t kSlack = 32;
@@ -915,7 +918,7 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
     cb_options good;
     REQUIRE(cb_options_init(&good, sizeof good) == CB_OK);
     good.until = CB_STAGE_GEOMETRY;
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 10; ++k) {
         cb_options bad = good;
         if (k == 0) bad.until = -1;
         if (k == 1) bad.until = CB_STAGE_MESH + 1;
@@ -923,10 +926,24 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
         if (k == 3) bad.min_angle_deg = 0;
         if (k == 4) bad.max_vertices = 2;
         if (k == 5) bad.size = std::nan("");
+        if (k == 6) bad.max_division_nodes = 0;
+        if (k == 7) bad.max_division_nodes = std::numeric_limits<int64_t>::min();
+        if (k == 8) bad.max_division_seconds = -1e-9;
+        if (k == 9) bad.max_division_seconds = std::nan("");
         CAPTURE(k);
         CHECK(cb_decompose(ctx, g, &bad, &r) == CB_ERR_USAGE);
         CHECK_FALSE(errmsg(ctx).empty());
+        // The division options are named in their messages.
+        if (k == 6 || k == 7) CHECK(contains(errmsg(ctx), "max_division_nodes must be >= 1"));
+        if (k == 8 || k == 9) CHECK(contains(errmsg(ctx), "max_division_seconds must be >= 0"));
     }
+    // The smallest legal division options pass the checks (the geometry stage ignores them).
+    cb_options edge = good;
+    edge.max_division_nodes = 1;
+    edge.max_division_seconds = 0;
+    CHECK(cb_decompose(ctx, g, &edge, &r) == CB_OK);
+    edge.max_division_seconds = std::numeric_limits<double>::infinity();
+    CHECK(cb_decompose(ctx, g, &edge, &r) == CB_OK);
     // NULL options are the defaults, which ask for the mesh: not implemented yet.
     CHECK(cb_decompose(ctx, g, nullptr, &r) == CB_ERR_NOT_IMPLEMENTED);
 }
@@ -1029,25 +1046,32 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     CHECK(j.get("geometry.w2") == "50");
 }
 
-TEST_CASE("capi: stages after layout are CB_ERR_NOT_IMPLEMENTED, with no result") {
+TEST_CASE("capi: the mesh stage is CB_ERR_NOT_IMPLEMENTED before any work, with no result") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
-    const char* names[] = {"geometry", "triangulate", "field", "layout", "divisions", "mesh"};
-    for (int32_t until = CB_STAGE_DIVISIONS; until <= CB_STAGE_MESH; ++until) {
-        CAPTURE(std::string(names[until]));
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = until;
-        cb_result* r = reinterpret_cast<cb_result*>(&o);  // must become NULL
-        CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_NOT_IMPLEMENTED);
-        CHECK(r == nullptr);
-        std::string message = errmsg(ctx);
-        CHECK(contains(message, "not implemented"));
-        // It names the first stage that does not exist, the one the run stopped at, and
-        // the last one that does.
-        CHECK(contains(message, "the divisions stage is not implemented"));
-        CHECK(contains(message, "until = CB_STAGE_LAYOUT, or --until layout"));
-    }
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    CHECK(o.until == CB_STAGE_MESH);  // the default asks for it
+    // No stage after the geometry reports progress: the refusal comes before their work.
+    struct Log {
+        int32_t last_stage = -1;
+        static int32_t report(void* user, int32_t stage, double) {
+            auto* l = static_cast<Log*>(user);
+            l->last_stage = std::max(l->last_stage, stage);
+            return 0;
+        }
+    } log;
+    o.progress = &Log::report;
+    o.progress_user = &log;
+    cb_result* r = reinterpret_cast<cb_result*>(&o);  // must become NULL
+    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_NOT_IMPLEMENTED);
+    CHECK(r == nullptr);
+    CHECK(log.last_stage <= CB_STAGE_GEOMETRY);
+    std::string message = errmsg(ctx);
+    CHECK(contains(message, "not implemented"));
+    // It names the stage that does not exist, and the last one that does.
+    CHECK(contains(message, "the mesh stage is not implemented"));
+    CHECK(contains(message, "until = CB_STAGE_DIVISIONS, or --until divisions"));
 }
 
 TEST_CASE("capi: until triangulate gives the triangulation, its views, report and files") {
@@ -2034,13 +2058,14 @@ TEST_CASE("capi: the SVG of a large field draws a subset of the crosses and no t
     CHECK(path_with_stroke(svg, "#d5dde6").empty());  // the faint triangles are left out
 }
 
-TEST_CASE("capi: the progress callback sees the field and layout stages, and can cancel after each") {
+TEST_CASE("capi: the progress callback sees the field, layout and divisions stages, and can cancel after each") {
     struct Case {
         int32_t stage;
         const char* name;
         const char* file;
     };
-    for (const Case& c : {Case{CB_STAGE_FIELD, "field", "disk.cbg"}, Case{CB_STAGE_LAYOUT, "layout", "lshape.cbg"}}) {
+    for (const Case& c : {Case{CB_STAGE_FIELD, "field", "disk.cbg"}, Case{CB_STAGE_LAYOUT, "layout", "lshape.cbg"},
+                          Case{CB_STAGE_DIVISIONS, "divisions", "lshape.cbg"}}) {
         CAPTURE(c.name);
         Context ctx;
         cb_geometry* g = parse_ok(ctx, read_text(example_path(c.file)));
@@ -2705,5 +2730,525 @@ TEST_CASE("capi: random domains give a consistent layout or CB_ERR_STAGE with a 
         CHECK(cb_context_reset(ctx) == CB_OK);
     }
     MESSAGE(kDomains << " random domains until layout: " << ok << " valid layouts, " << stage_failed
+                     << " CB_ERR_STAGE" << (first_failure.empty() ? "" : "; first: " + first_failure));
+}
+
+// ==========================================================================================
+// The divisions stage (CB_STAGE_DIVISIONS): a division number per arc (segment), read through the API.
+
+namespace {
+
+// What the divisions accessors show.
+struct DivisionsView {
+    int32_t status = -1, transition_blocks = -1, zero_segments = -1;
+    double objective = -1, bound = -1;
+    int64_t nodes = -1;
+    std::vector<double> target;                // per arc
+    std::vector<int32_t> rounded, n;           // per arc
+    std::vector<std::array<int32_t, 4>> sides;  // per block: n summed over each side
+    std::vector<int32_t> transition;           // per block: 1 or 0
+};
+
+DivisionsView divisions_view(const cb_result* r, const LayoutView& layout) {
+    DivisionsView d;
+    REQUIRE(cb_result_divisions_summary(r, &d.status, &d.objective, &d.bound, &d.nodes, &d.transition_blocks,
+                                        &d.zero_segments) == CB_OK);
+    for (int32_t i = 0; i < layout.arcs; ++i) {
+        double target = -1;
+        int32_t rounded = -1, n = -1;
+        REQUIRE(cb_result_segment_divisions(r, i, &target, &rounded, &n) == CB_OK);
+        d.target.push_back(target);
+        d.rounded.push_back(rounded);
+        d.n.push_back(n);
+    }
+    for (int32_t b = 0; b < layout.blocks; ++b) {
+        std::array<int32_t, 4> sides = {-1, -1, -1, -1};
+        int32_t transition = -1;
+        REQUIRE(cb_result_block_divisions(r, b, sides.data(), &transition) == CB_OK);
+        d.sides.push_back(sides);
+        d.transition.push_back(transition);
+    }
+    return d;
+}
+
+// The objective of the paper's §7 recomputed from the accessors.
+double recomputed_objective(const DivisionsView& d) {
+    double sum = 0;
+    for (std::size_t i = 0; i < d.n.size(); ++i) sum += std::fabs(d.n[i] - d.target[i]) / std::max(d.target[i], 1.0);
+    return sum;
+}
+
+// Everything valid divisions must satisfy, as seen from the API: the first problems found.
+std::vector<std::string> divisions_problems(const LayoutView& v, const DivisionsView& d) {
+    std::vector<std::string> p;
+    auto bad = [&](const std::string& what) {
+        if (p.size() < 8) p.push_back(what);
+    };
+    if (d.status != CB_DIVISIONS_OPTIMAL && d.status != CB_DIVISIONS_FEASIBLE)
+        bad("status " + std::to_string(d.status) + " is no CB_DIVISIONS_*");
+    if (d.nodes < 0) bad("nodes " + std::to_string(d.nodes));
+    for (int32_t i = 0; i < v.arcs; ++i) {
+        std::string at = "arc " + std::to_string(i) + ": ";
+        double t = d.target[std::size_t(i)];
+        int32_t n = d.n[std::size_t(i)];
+        if (!(std::isfinite(t) && t > 0)) bad(at + "target " + std::to_string(t));
+        if (d.rounded[std::size_t(i)] != std::lround(t)) bad(at + "rounded is not the target rounded");
+        if (n < 0) bad(at + "n " + std::to_string(n));
+        // Loops and features keep at least one division: no boundary is lost.
+        int32_t kind = v.arc[std::size_t(i)].kind;
+        if ((kind == CB_ARC_BOUNDARY || kind == CB_ARC_FEATURE) && n < 1)
+            bad(at + "a loop or feature arc with n " + std::to_string(n));
+    }
+    int32_t transitions = 0, zeros = 0;
+    for (int32_t b = 0; b < v.blocks; ++b) {
+        std::string at = "block " + std::to_string(b) + ": ";
+        const std::array<int32_t, 4>& s = d.sides[std::size_t(b)];
+        // n_sides is the sum over the arcs of block_side.
+        for (int32_t side = 0; side < 4; ++side) {
+            int32_t sum = 0;
+            for (int32_t e : v.block[std::size_t(b)].side[side]) sum += d.n[std::size_t(e >> 1)];
+            if (sum != s[std::size_t(side)])
+                bad(at + "side " + std::to_string(side) + " sums to " + std::to_string(sum) + ", n_sides says " +
+                    std::to_string(s[std::size_t(side)]));
+        }
+        std::string sides = std::to_string(s[0]) + " " + std::to_string(s[1]) + " " + std::to_string(s[2]) + " " +
+                            std::to_string(s[3]);
+        int32_t transition = d.transition[std::size_t(b)];
+        if (transition == 1) {
+            ++transitions;
+            if (std::abs(s[0] - s[2]) != 1 || std::abs(s[1] - s[3]) != 1)
+                bad(at + "a transition block with sides " + sides);
+        } else if (transition == 0) {
+            if (s[0] != s[2] || s[1] != s[3]) bad(at + "a grid block with sides " + sides);
+        } else {
+            bad(at + "transition " + std::to_string(transition));
+        }
+        // A collapsed block becomes a line, never a point.
+        if (std::max(s[0], s[2]) < 1 && std::max(s[1], s[3]) < 1) bad(at + "no division either way: " + sides);
+    }
+    for (int32_t n : d.n) zeros += n == 0;
+    if (transitions != d.transition_blocks)
+        bad(std::to_string(transitions) + " blocks flagged transition, the summary says " +
+            std::to_string(d.transition_blocks));
+    if (zeros != d.zero_segments)
+        bad(std::to_string(zeros) + " arcs with n = 0, the summary says " + std::to_string(d.zero_segments));
+    double objective = recomputed_objective(d), slack = 1e-9 * std::max(1.0, objective);
+    if (std::fabs(objective - d.objective) > slack)
+        bad("objective " + std::to_string(d.objective) + ", recomputed " + std::to_string(objective));
+    if (d.bound > d.objective + slack)
+        bad("bound " + std::to_string(d.bound) + " above the objective " + std::to_string(d.objective));
+    if (d.status == CB_DIVISIONS_OPTIMAL && d.objective - d.bound > slack)
+        bad("optimal, but a gap of " + std::to_string(d.objective - d.bound));
+    return p;
+}
+
+// The "(target, n)" label the SVG writes for an arc.
+std::string division_label(double target, int32_t n) {
+    char label[64];
+    std::snprintf(label, sizeof label, "(%.1f, %d)", target, int(n));
+    return label;
+}
+
+}  // namespace
+
+TEST_CASE("capi: divisions accessors before the divisions stage are CB_ERR_USAGE and leave the outs alone") {
+    Context ctx;
+    for (int32_t until : {CB_STAGE_GEOMETRY, CB_STAGE_TRIANGULATE, CB_STAGE_FIELD, CB_STAGE_LAYOUT}) {
+        CAPTURE(until);
+        cb_result* r = decompose_example(ctx, "square.cbg", until);
+        int32_t a = -5, b = -5, c = -5, sides[4] = {-5, -5, -5, -5};
+        double x = -5, y = -5;
+        int64_t nodes = -5;
+        CHECK(cb_result_divisions_summary(r, &a, &x, &y, &nodes, &b, &c) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx),
+                       "cb_result_divisions_summary: the result has no divisions before the divisions stage"));
+        CHECK(cb_result_segment_divisions(r, 0, &x, &a, &b) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_segment_divisions: the result has no divisions"));
+        CHECK(cb_result_block_divisions(r, 0, sides, &a) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block_divisions: the result has no divisions"));
+        CHECK((a == -5 && b == -5 && c == -5 && x == -5 && y == -5 && nodes == -5));
+        CHECK((sides[0] == -5 && sides[1] == -5 && sides[2] == -5 && sides[3] == -5));
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE(j.parse());
+        CHECK_FALSE(j.has("divisions{}"));
+        CHECK_FALSE(j.has("timings_ms.divisions"));
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+    int32_t i32 = 0, four[4];
+    double dbl = 0;
+    int64_t i64 = 0;
+    CHECK(cb_result_divisions_summary(nullptr, &i32, &dbl, &dbl, &i64, &i32, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_segment_divisions(nullptr, 0, &dbl, &i32, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_block_divisions(nullptr, 0, four, &i32) == CB_ERR_USAGE);
+}
+
+TEST_CASE("capi: divisions accessors: indices out of range, NULL outs, the message cleared") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_DIVISIONS);
+    int32_t stage = -1;
+    CHECK(cb_result_stage(r, &stage) == CB_OK);
+    CHECK(stage == CB_STAGE_DIVISIONS);
+    int32_t arcs = 0, blocks = 0;
+    REQUIRE(cb_result_layout_counts(r, nullptr, &arcs, &blocks, nullptr, nullptr) == CB_OK);
+    REQUIRE((arcs > 0 && blocks > 0));
+    const int32_t big = std::numeric_limits<int32_t>::max(), small = std::numeric_limits<int32_t>::min();
+    for (int32_t bad : {-1, arcs, arcs + 1, big, small}) {
+        CAPTURE(bad);
+        double target = 77;
+        int32_t rounded = 77, n = 77;
+        CHECK(cb_result_segment_divisions(r, bad, &target, &rounded, &n) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_segment_divisions: index " + std::to_string(bad) +
+                                        " out of range: the layout has " + std::to_string(arcs) + " arcs"));
+        CHECK((target == 77 && rounded == 77 && n == 77));
+    }
+    for (int32_t bad : {-1, blocks, big, small}) {
+        CAPTURE(bad);
+        int32_t sides[4] = {77, 77, 77, 77}, transition = 77;
+        CHECK(cb_result_block_divisions(r, bad, sides, &transition) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_block_divisions: index " + std::to_string(bad) +
+                                        " out of range: the layout has " + std::to_string(blocks) + " blocks"));
+        CHECK((sides[0] == 77 && sides[3] == 77 && transition == 77));
+    }
+    // Every out may be NULL; a success clears the last message.
+    CHECK(cb_result_divisions_summary(r, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    CHECK(cb_result_segment_divisions(r, arcs - 1, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_block_divisions(r, blocks - 1, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    // The layout's accessors go on working at the later stage.
+    CHECK(cb_result_block_side(r, blocks - 1, 3, nullptr, nullptr) == CB_OK);
+}
+
+TEST_CASE("capi: the examples' divisions: every block a grid or a transition, n >= 1 on loops and features") {
+    Context ctx;
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
+        LayoutView v = layout_view(r);
+        // The layout under the divisions is still a valid one.
+        std::vector<std::string> problems = layout_problems(r, v);
+        CHECK_MESSAGE(problems.empty(), joined(problems));
+        DivisionsView d = divisions_view(r, v);
+        problems = divisions_problems(v, d);
+        CHECK_MESSAGE(problems.empty(), joined(problems));
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: a rectangle's divisions are its rounded targets, optimal, with no transition or collapse") {
+    // One block whose opposite sides have equal targets (a uniform size): rounding each side
+    // alone already meets the grid template, so nothing can beat it.
+    struct Rectangle {
+        double width, height, size;
+    };
+    Context ctx;
+    for (const Rectangle& rect : {Rectangle{1, 1, 0.05}, Rectangle{2.3, 1, 0.1}, Rectangle{1, 3.7, 0.25},
+                                  Rectangle{4.1, 0.6, 0.2}}) {
+        CAPTURE(rect.width);
+        CAPTURE(rect.height);
+        char text[160];
+        std::snprintf(text, sizeof text, "crossblock 1\nsize %.17g\nrect 0 0 %.17g %.17g\n", rect.size, rect.width,
+                      rect.height);
+        cb_geometry* g = parse_ok(ctx, text, "rectangle.cbg");
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_DIVISIONS;
+        cb_result* r = nullptr;
+        REQUIRE_MESSAGE(cb_decompose(ctx, g, &o, &r) == CB_OK, errmsg(ctx));
+        LayoutView v = layout_view(r);
+        REQUIRE(v.blocks == 1);
+        DivisionsView d = divisions_view(r, v);
+        std::vector<std::string> problems = divisions_problems(v, d);
+        CHECK_MESSAGE(problems.empty(), joined(problems));
+        CHECK(d.status == CB_DIVISIONS_OPTIMAL);
+        CHECK(d.transition_blocks == 0);
+        CHECK(d.zero_segments == 0);
+        for (int32_t i = 0; i < v.arcs; ++i) {
+            CAPTURE(i);
+            CHECK(d.n[std::size_t(i)] == d.rounded[std::size_t(i)]);
+        }
+        // Each side's target is its length over the size (the metric is uniform).
+        const double length[4] = {rect.width, rect.height, rect.width, rect.height};
+        for (int32_t s = 0; s < 4; ++s) {
+            double target = 0;
+            for (int32_t e : v.block[0].side[s]) target += d.target[std::size_t(e >> 1)];
+            CHECK(target == doctest::Approx(length[s] / rect.size).epsilon(1e-9));
+        }
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: the report's divisions agree with the accessors") {
+    Context ctx;
+    for (const char* name : {"disk.cbg", "square_hole.cbg", "naca0012.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
+        LayoutView v = layout_view(r);
+        DivisionsView d = divisions_view(r, v);
+        const char* json = nullptr;
+        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
+        Json j(json);
+        REQUIRE_MESSAGE(j.parse(), json);
+        for (const char* key : {"divisions{}", "divisions.segments", "divisions.status", "divisions.objective",
+                                "divisions.max_relative_deviation", "divisions.bound", "divisions.gap",
+                                "divisions.nodes", "divisions.pivots", "divisions.components",
+                                "divisions.zero_segments", "divisions.transition_blocks[]", "timings_ms.divisions",
+                                "layout{}", "layout.blocks", "field{}", "triangulation{}", "timings_ms.layout"})
+            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+        CHECK_FALSE(j.has("mesh{}"));
+        CHECK(j.get("status") == "ok");
+        CHECK(j.get("divisions.segments") == std::to_string(v.arcs));
+        CHECK(j.get("divisions.status") == (d.status == CB_DIVISIONS_OPTIMAL ? "optimal" : "feasible"));
+        // Shortest round-trip numbers: the report's values are the accessors' to the bit.
+        CHECK(std::strtod(j.get("divisions.objective").c_str(), nullptr) == d.objective);
+        CHECK(std::strtod(j.get("divisions.bound").c_str(), nullptr) == d.bound);
+        CHECK(std::strtod(j.get("divisions.gap").c_str(), nullptr) == d.objective - d.bound);
+        CHECK(j.get("divisions.nodes") == std::to_string(d.nodes));
+        CHECK(j.get("divisions.zero_segments") == std::to_string(d.zero_segments));
+        CHECK(std::atoll(j.get("divisions.pivots").c_str()) >= 0);
+        CHECK(std::atoi(j.get("divisions.components").c_str()) >= 1);
+        double deviation = 0;
+        for (std::size_t i = 0; i < d.n.size(); ++i)
+            deviation = std::max(deviation, std::fabs(d.n[i] - d.target[i]) / std::max(d.target[i], 1.0));
+        CHECK(std::strtod(j.get("divisions.max_relative_deviation").c_str(), nullptr) ==
+              doctest::Approx(deviation).epsilon(1e-12));
+        // transition_blocks: the indices of the blocks flagged transition, ascending.
+        std::vector<std::string> listed, flagged;
+        for (int32_t k = 0; j.has("divisions.transition_blocks[" + std::to_string(k) + "]"); ++k)
+            listed.push_back(j.get("divisions.transition_blocks[" + std::to_string(k) + "]"));
+        for (int32_t b = 0; b < v.blocks; ++b)
+            if (d.transition[std::size_t(b)]) flagged.push_back(std::to_string(b));
+        CHECK(listed == flagged);
+        CHECK(std::strtod(j.get("timings_ms.divisions").c_str(), nullptr) >= 0);
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+namespace {
+
+// The SVG at the divisions stage against the accessors: the layout's picture, a label per arc
+// in arc order, the arcs by kind with the collapsed ones dashed, each transition block outlined.
+void check_divisions_svg(cb_result* r, const LayoutView& v, const DivisionsView& d) {
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
+    std::string svg(text, length);
+    CHECK(starts_with(svg, "<svg"));
+    CHECK(contains(svg, "<title>crossblock divisions: "));
+    CHECK(contains(svg, "</svg>\n"));
+    CHECK(count_of(svg, "<polygon fill=\"#") == std::size_t(v.blocks));
+    // The labels, in arc order, as the paper's Fig. 22 writes them.
+    CHECK(count_of(svg, "<text ") == std::size_t(v.arcs));
+    std::size_t at = 0;
+    int32_t labelled = 0;
+    for (int32_t i = 0; i < v.arcs; ++i, ++labelled) {
+        std::string label = division_label(d.target[std::size_t(i)], d.n[std::size_t(i)]);
+        at = svg.find(">" + label + "<title>arc " + std::to_string(i) + ":", at);
+        if (at == std::string::npos) break;
+    }
+    CHECK(labelled == v.arcs);
+    // Interior arcs with divisions solid, those without dashed, loops and features black.
+    CHECK(count_of(path_with_stroke(svg, "#404040"), "M") == std::size_t(v.count_arcs(CB_ARC_INTERIOR) - d.zero_segments));
+    CHECK(count_of(path_with_stroke(svg, "#000000"), "M") ==
+          std::size_t(v.count_arcs(CB_ARC_BOUNDARY) + v.count_arcs(CB_ARC_FEATURE)));
+    std::size_t dashed = svg.find("stroke-dasharray=");
+    if (d.zero_segments == 0) {
+        CHECK(dashed == std::string::npos);
+    } else {
+        std::size_t path = dashed == std::string::npos ? dashed : svg.find(" d=\"", dashed);
+        REQUIRE(path != std::string::npos);
+        CHECK(count_of(svg.substr(path + 4, svg.find('"', path + 4) - path - 4), "M") == std::size_t(d.zero_segments));
+    }
+    // Each transition block outlined once, and titled.
+    CHECK(count_of(svg, "<polygon points=\"") == std::size_t(d.transition_blocks));
+    CHECK(contains(svg, "transition-hatch") == (d.transition_blocks > 0));
+    for (int32_t b = 0; b < v.blocks; ++b)
+        if (d.transition[std::size_t(b)]) CHECK(contains(svg, "<title>transition block " + std::to_string(b) + "</title>"));
+}
+
+}  // namespace
+
+TEST_CASE("capi: the SVG of the divisions: a (target, n) label per arc, zero arcs dashed, transitions outlined") {
+    Context ctx;
+    for (const char* name : {"square.cbg", "disk.cbg", "square_hole.cbg", "naca0012.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
+        LayoutView v = layout_view(r);
+        check_divisions_svg(r, v, divisions_view(r, v));
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: VTK at the divisions stage: the layout's cells with divisions and target per arc") {
+    Context ctx;
+    for (const char* name : {"square.cbg", "disk.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
+        LayoutView v = layout_view(r);
+        DivisionsView d = divisions_view(r, v);
+        const char* text = nullptr;
+        size_t length = 0;
+        REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
+        std::string vtk(text, length);
+        CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\ncrossblock layout of "));
+        std::size_t cells = std::size_t(v.arcs + v.nodes);
+        CHECK(contains(vtk, "\nCELL_TYPES " + std::to_string(cells) + "\n"));
+        for (const char* array : {"arc_kind", "arc_ref", "node_kind"})
+            CHECK(contains(vtk, "\nSCALARS " + std::string(array) + " int 1\n"));
+        // The two new arrays come last, a value per cell: the arc's, then -1 on each node.
+        std::size_t at = vtk.find("\nSCALARS divisions int 1\nLOOKUP_TABLE default\n");
+        REQUIRE(at != std::string::npos);
+        std::istringstream in(vtk.substr(at));
+        std::string line;
+        std::getline(in, line);
+        std::getline(in, line);
+        std::getline(in, line);
+        bool divisions_ok = true;
+        for (std::size_t i = 0; i < cells; ++i) {
+            int value = -7;
+            in >> value;
+            divisions_ok = divisions_ok && value == (i < std::size_t(v.arcs) ? d.n[i] : -1);
+        }
+        CHECK(divisions_ok);
+        std::getline(in, line);
+        std::getline(in, line);
+        CHECK(line == "SCALARS target double 1");
+        std::getline(in, line);
+        CHECK(line == "LOOKUP_TABLE default");
+        bool targets_ok = true;
+        for (std::size_t i = 0; i < cells; ++i) {
+            std::string word;
+            in >> word;
+            double value = std::strtod(word.c_str(), nullptr);
+            targets_ok = targets_ok && value == (i < std::size_t(v.arcs) ? d.target[i] : -1.0);
+        }
+        CHECK(targets_ok);
+        CHECK_FALSE(in.fail());
+        std::string word;
+        in >> word;
+        CHECK(in.eof());  // nothing after target
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+}
+
+TEST_CASE("capi: max_division_nodes and max_division_seconds reach the search; what it gives stays valid") {
+    Context ctx;
+    bool long_search = false, node_limit_showed = false;
+    for (const char* name : {"lshape.cbg", "square_hole.cbg", "naca0012.cbg", "feature.cbg"}) {
+        CAPTURE(std::string(name));
+        std::string path = example_path(name);
+        cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_DIVISIONS;
+        cb_result* full = nullptr;
+        REQUIRE(cb_decompose(ctx, g, &o, &full) == CB_OK);
+        DivisionsView best = divisions_view(full, layout_view(full));
+        long_search = long_search || best.nodes > 100;
+        struct Limit {
+            int64_t nodes;
+            double seconds;
+        };
+        for (const Limit& limit : {Limit{1, 0}, Limit{200000, 1e-9}}) {
+            CAPTURE(limit.nodes);
+            CAPTURE(limit.seconds);
+            o.max_division_nodes = limit.nodes;
+            o.max_division_seconds = limit.seconds;
+            cb_result* r = reinterpret_cast<cb_result*>(&o);
+            cb_status s = cb_decompose(ctx, g, &o, &r);
+            // A limit reached before any solution is a stage error that says so, never a fake.
+            bool limit_showed = s != CB_OK;
+            if (s != CB_OK) {
+                CHECK(s == CB_ERR_STAGE);
+                CHECK(r == nullptr);
+                CHECK(contains(errmsg(ctx), "before the search limit"));
+            } else {
+                LayoutView v = layout_view(r);
+                DivisionsView d = divisions_view(r, v);
+                std::vector<std::string> problems = divisions_problems(v, d);
+                CHECK_MESSAGE(problems.empty(), joined(problems));
+                // Stopped early it is never better than the full search's optimum, and an
+                // optimum it proves is that one.
+                if (best.status == CB_DIVISIONS_OPTIMAL) {
+                    CHECK(d.objective >= best.objective - 1e-9 * std::max(1.0, best.objective));
+                    if (d.status == CB_DIVISIONS_OPTIMAL)
+                        CHECK(d.objective == doctest::Approx(best.objective).epsilon(1e-9));
+                }
+                limit_showed = d.status == CB_DIVISIONS_FEASIBLE || d.nodes < best.nodes;
+            }
+            // A nanosecond is over before the first node: a search that needed nodes shows it.
+            if (limit.seconds > 0 && best.nodes >= 10) CHECK(limit_showed);
+            if (limit.nodes == 1) node_limit_showed = node_limit_showed || limit_showed;
+        }
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+    // Some search took over a hundred nodes; one node cannot have done it all.
+    if (long_search) CHECK(node_limit_showed);
+}
+
+TEST_CASE("capi: the divisions are deterministic, in one context or two") {
+    Context one, two;
+    cb_result* ra = decompose_example(one, "naca0012.cbg", CB_STAGE_DIVISIONS);
+    cb_result* rb = decompose_example(one, "naca0012.cbg", CB_STAGE_DIVISIONS);
+    cb_result* rc = decompose_example(two, "naca0012.cbg", CB_STAGE_DIVISIONS);
+    LayoutView la = layout_view(ra);
+    DivisionsView a = divisions_view(ra, la);
+    for (cb_result* other_result : {rb, rc}) {
+        DivisionsView other = divisions_view(other_result, layout_view(other_result));
+        CHECK(a.n == other.n);
+        CHECK(a.transition == other.transition);
+        CHECK(a.status == other.status);
+        REQUIRE(a.target.size() == other.target.size());
+        CHECK(std::memcmp(a.target.data(), other.target.data(), a.target.size() * sizeof(double)) == 0);
+        CHECK(std::memcmp(&a.objective, &other.objective, sizeof a.objective) == 0);
+    }
+}
+
+TEST_CASE("capi: random domains give valid divisions or CB_ERR_STAGE with a message, nothing else") {
+    constexpr int32_t kDomains = 40;
+    Context ctx;
+    cbtest::Rng rng(20261215);
+    int32_t ok = 0, stage_failed = 0, transitions = 0, collapsed = 0;
+    std::string first_failure;
+    for (int32_t i = 0; i < kDomains; ++i) {
+        cbtest::DomainSpec spec = cbtest::random_domain(rng);
+        // Sizes within a factor of 20 of the domain, as the layout's family does, to stay fast.
+        if (spec.size > 0) spec.size = std::max(spec.size, 0.05);
+        for (auto& m : spec.metric) {
+            m.h1 = std::max(m.h1, 0.04);
+            m.h2 = std::max(m.h2, 0.04);
+        }
+        std::string text = cbtest::render_cbg(spec);
+        CAPTURE(i);
+        CAPTURE(text);
+        cb_geometry* g = parse_ok(ctx, text, "random.cbg");
+        cb_options o;
+        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+        o.until = CB_STAGE_DIVISIONS;
+        cb_result* r = reinterpret_cast<cb_result*>(&o);
+        cb_status s = cb_decompose(ctx, g, &o, &r);
+        if (s == CB_OK) {
+            ++ok;
+            LayoutView v = layout_view(r);
+            DivisionsView d = divisions_view(r, v);
+            std::vector<std::string> problems = divisions_problems(v, d);
+            CHECK_MESSAGE(problems.empty(), joined(problems));
+            transitions += d.transition_blocks > 0;
+            collapsed += d.zero_segments > 0;
+            // The examples collapse nothing: the pictures of these domains show what they do.
+            if (d.transition_blocks > 0 || d.zero_segments > 0) check_divisions_svg(r, v, d);
+        } else {
+            CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
+            CHECK(r == nullptr);
+            CHECK_FALSE(errmsg(ctx).empty());
+            if (s == CB_ERR_STAGE) ++stage_failed;
+            if (first_failure.empty()) first_failure = errmsg(ctx);
+        }
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+    MESSAGE(kDomains << " random domains until divisions: " << ok << " valid (" << transitions
+                     << " with transition blocks, " << collapsed << " with collapsed arcs), " << stage_failed
                      << " CB_ERR_STAGE" << (first_failure.empty() ? "" : "; first: " + first_failure));
 }

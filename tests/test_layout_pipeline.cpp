@@ -18,6 +18,7 @@
 #include "layout/layout_stage.hpp"
 #include "layout/faces.hpp"
 #include "layout/separatrices.hpp"
+#include "layout_run.hpp"
 #include "mesh/triangulate.hpp"
 #include "read_domain.hpp"
 
@@ -36,32 +37,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// A text through every stage up to the layout, on one arena. `error` is the failure's
-// message, empty when the layout was built.
-struct Run {
-    std::pmr::monotonic_buffer_resource arena;
-    Domain domain{&arena};
-    std::optional<TriMesh> mesh;
-    std::optional<CrossField> field;
-    std::optional<Layout> layout;
-    std::string error;
-
-    explicit Run(const std::string& text) {
-        const cbtest::Outcome read = cbtest::read_into(domain, text);
-        REQUIRE_MESSAGE(read.ok, read.message);
-        try {
-            crossblock::Metric metric(domain);
-            mesh.emplace(crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &arena));
-            crossblock::FieldOptions fo;
-            fo.w1 = domain.w1;
-            fo.w2 = domain.w2;
-            field.emplace(crossblock::compute_cross_field(domain, *mesh, metric, fo, &arena));
-            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
-        } catch (const Failure& f) {
-            error = f.message();
-        }
-    }
-};
+using Run = cbtest::LayoutRun;
 
 int32_t origin(const Layout& l, int32_t e) {
     const LayoutArc& a = l.arcs[std::size_t(e >> 1)];

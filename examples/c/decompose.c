@@ -1,7 +1,7 @@
 /*
  * decompose.c - crossblock from C, start to finish: load a geometry file, decompose it,
- * print what was found (corners, the cross-field's singularities, the blocks of the layout)
- * and the JSON report. Read this first; the header crossblock.h is the manual for each call.
+ * print what was found (corners, the cross-field's singularities, the blocks of the layout
+ * and the divisions of their sides) and the JSON report. Read this first; the header crossblock.h is the manual for each call.
  *
  *   cc -std=c99 decompose.c $(pkg-config --cflags --libs crossblock) -o decompose
  *   ./decompose [FILE]     FILE: .cbg (format v1) or .poly; default examples/geometries/naca0012.cbg
@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     int32_t loops = 0, features = 0, corners = 0, samples = 0, i;
     int32_t singularities = 0, field_corners = 0, chi = 0, n_vertices = 0, n_triangles = 0;
     int32_t nodes = 0, arcs = 0, blocks = 0, separatrices = 0, t_junctions = 0;
+    int32_t division_status = 0, transition_blocks = 0, zero_segments = 0;
+    double objective = 0, bound = 0;
     double area = 0, size = 0;
     const char* json = NULL;
     cb_status status;
@@ -63,12 +65,12 @@ int main(int argc, char** argv) {
                (int)vertex, angle, (int)n_c);
     }
 
-    /* The pipeline, up to options.until. This example stops after the block layout: the
-       later stages (divisions, quad mesh) come in later versions, and asking for one a
-       version does not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all
-       four-sided blocks is CB_ERR_STAGE, never a result. */
+    /* The pipeline, up to options.until. This example stops after the division numbers: the
+       quad mesh comes in a later version, and asking for a stage a version does not have yet
+       returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all four-sided blocks, or blocks
+       no division numbers fit, is CB_ERR_STAGE, never a result. */
     cb_options_init(&options, sizeof options);
-    options.until = CB_STAGE_LAYOUT;
+    options.until = CB_STAGE_DIVISIONS;
     status = cb_decompose(ctx, g, &options, &r);
     if (status != CB_OK) {
         fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
@@ -108,6 +110,21 @@ int main(int argc, char** argv) {
             printf(" (%.3f, %.3f)", x, y);
         }
         printf("\n");
+    }
+
+    /* The divisions: a number of mesh intervals per arc (its target is the arc's length in
+       target sizes), each block an m x n grid (opposite sides alike) or, where a chain of
+       grids cannot close, a transition block (opposite sides differing by one). */
+    cb_result_divisions_summary(r, &division_status, &objective, &bound, NULL, &transition_blocks,
+                                &zero_segments);
+    printf("  divisions: %s, objective %.4g (bound %.4g), %d transition blocks, %d arcs collapsed\n",
+           division_status == CB_DIVISIONS_OPTIMAL ? "optimal" : "feasible (a search limit stopped it)",
+           objective, bound, (int)transition_blocks, (int)zero_segments);
+    for (i = 0; i < blocks; ++i) {
+        int32_t n_sides[4], transition;
+        cb_result_block_divisions(r, i, n_sides, &transition);
+        printf("  block %d: sides divided %d %d %d %d%s\n", (int)i, (int)n_sides[0], (int)n_sides[1],
+               (int)n_sides[2], (int)n_sides[3], transition ? " (transition block)" : "");
     }
 
     /* The JSON report (keys are added, never renamed), NUL-terminated, in the arena. */

@@ -14,7 +14,7 @@ int main(void) {
         return 2;
     }
     cb_options_init(&opt, sizeof opt);
-    opt.until = CB_STAGE_LAYOUT; /* the later stages are not implemented yet */
+    opt.until = CB_STAGE_DIVISIONS; /* the mesh stage is not implemented yet */
     if (cb_decompose(ctx, g, &opt, &r) != CB_OK || cb_result_report(r, &json, NULL) != CB_OK)
         return 3;
     puts(json);

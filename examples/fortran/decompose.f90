@@ -1,6 +1,6 @@
 ! decompose.f90 - crossblock from Fortran, start to finish: load a geometry file, decompose
 ! it, print what was found (corners, the cross-field's singularities, the blocks of the
-! layout) and the JSON report. Read this first; include/crossblock.f90 explains the module,
+! layout and the divisions of their sides) and the JSON report. Read this first; include/crossblock.f90 explains the module,
 ! include/crossblock.h each call.
 !
 !   gfortran -c crossblock.f90                       ! the module, once, with your compiler
@@ -30,6 +30,9 @@ program decompose
   integer :: singularities, field_corners, chi, k, triangle
   integer :: nodes, arcs, blocks, separatrices, t_junctions, block_corners(4), c
   real(c_double) :: cx(4), cy(4)
+  integer :: division_status, transition_blocks, zero_segments, n_sides(4)
+  real(c_double) :: objective, bound
+  logical :: transition
 
   path = "examples/geometries/naca0012.cbg"
   if (command_argument_count() >= 1) call get_command_argument(1, path)
@@ -71,11 +74,11 @@ program decompose
         ", ", angle, " degrees, n_c = ", n_c
   end do
 
-  ! The pipeline, up to until= (default: every stage). This example stops after the block
-  ! layout: the later stages (divisions, quad mesh) come in later versions, and asking for
-  ! one a version does not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all
-  ! four-sided blocks is CB_ERR_STAGE, never a result.
-  call cbf_decompose(ctx, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
+  ! The pipeline, up to until= (default: every stage). This example stops after the division
+  ! numbers: the quad mesh comes in a later version, and asking for a stage a version does
+  ! not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all four-sided blocks,
+  ! or blocks no division numbers fit, is CB_ERR_STAGE, never a result.
+  call cbf_decompose(ctx, g, r, until=CB_STAGE_DIVISIONS, ierr=ierr)
   if (ierr /= CB_OK) then
     write (error_unit, '(a)') cbf_context_errmsg(ctx)
     if (ierr == CB_ERR_NOMEM) stop 4
@@ -108,6 +111,27 @@ program decompose
     end do
     write (*, '(a,i0,a,g0.4,a,4(a,f7.3,a,f7.3,a))') "  block ", i, ": area ", area, ", corners", &
         (" (", cx(c), ", ", cy(c), ")", c = 1, 4)
+  end do
+
+  ! The divisions: a number of mesh intervals per arc (its target is the arc's length in
+  ! target sizes), each block an m x n grid (opposite sides alike) or, where a chain of grids
+  ! cannot close, a transition block (opposite sides differing by one). Sides are 1 to 4.
+  call cbf_result_divisions_summary(r, division_status, objective, bound, &
+                                    transition_blocks=transition_blocks, zero_segments=zero_segments)
+  if (division_status == CB_DIVISIONS_OPTIMAL) then
+    write (*, '(a)', advance="no") "  divisions: optimal"
+  else
+    write (*, '(a)', advance="no") "  divisions: feasible (a search limit stopped it)"
+  end if
+  write (*, '(a,g0.4,a,g0.4,a,i0,a,i0,a)') ", objective ", objective, " (bound ", bound, "), ", &
+      transition_blocks, " transition blocks, ", zero_segments, " arcs collapsed"
+  do i = 1, blocks
+    call cbf_result_block_divisions(r, i, n_sides, transition)
+    if (transition) then
+      write (*, '(a,i0,a,4(1x,i0),a)') "  block ", i, ": sides divided", n_sides, " (transition block)"
+    else
+      write (*, '(a,i0,a,4(1x,i0))') "  block ", i, ": sides divided", n_sides
+    end if
   end do
 
   ! The JSON report (keys are added, never renamed), as a string of its own length.

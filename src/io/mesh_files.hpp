@@ -3,6 +3,7 @@
 #include <memory_resource>
 #include <string>
 
+#include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "layout/layout.hpp"
@@ -24,6 +25,9 @@ void write_trimesh_vtk(const Domain& domain, const TriMesh& mesh, const CrossFie
 // last point of an arc at it; a node no arc touches, which a valid layout has not, gets a
 // point of its own after the arcs'). Cell data "arc_kind" (ArcKind) and "arc_ref" (loop,
 // feature or separatrix), both -1 on node cells, and "node_kind" (NodeKind), -1 on arc cells.
-void write_layout_vtk(const Domain& domain, const Layout& layout, std::pmr::string& out);
+// With divisions (not null) also "divisions" (int, the arc's n) and "target" (double), both
+// -1 on node cells.
+void write_layout_vtk(const Domain& domain, const Layout& layout, const Divisions* divisions,
+                      std::pmr::string& out);
 
 }  // namespace crossblock

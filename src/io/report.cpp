@@ -69,6 +69,27 @@ void write_layout(const Layout& l, JsonWriter& json) {
     json.end_object();
 }
 
+// Design §7's "divisions" object, then what a reader needs to judge the search: how far from
+// proved optimal it ended (bound, gap), how much it took, and where the templates gave way
+// (transition blocks, collapsed segments).
+void write_divisions(const Divisions& d, JsonWriter& json) {
+    json.begin_object("divisions");
+    json.integer("segments", int64_t(d.n.size()));
+    json.string("status", d.status == DivisionStatus::optimal ? "optimal" : "feasible");
+    json.number("objective", d.objective);
+    json.number("max_relative_deviation", d.max_relative_deviation);
+    json.number("bound", d.bound);
+    json.number("gap", d.objective - d.bound);
+    json.integer("nodes", d.nodes);
+    json.integer("pivots", d.pivots);
+    json.integer("components", d.components);
+    json.integer("zero_segments", d.zero_segments);
+    json.begin_array("transition_blocks");
+    for (int32_t b : d.transition_blocks) json.integer(nullptr, b);
+    json.end_array();
+    json.end_object();
+}
+
 }  // namespace
 
 void write_report(const RunSummary& run, std::pmr::string& out) {
@@ -105,12 +126,14 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
 
     if (run.field) write_field(*run.trimesh, *run.field, json);
     if (run.layout) write_layout(*run.layout, json);
+    if (run.divisions) write_divisions(*run.divisions, json);
 
     json.begin_object("timings_ms");
     json.number("parse", d.parse_ms);
     if (run.trimesh) json.number("triangulate", run.triangulate_ms);
     if (run.field) json.number("field", run.field_ms);
     if (run.layout) json.number("layout", run.layout_ms);
+    if (run.divisions) json.number("divisions", run.divisions_ms);
     json.number("total", run.total_ms);
     json.end_object();
 

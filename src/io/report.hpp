@@ -5,6 +5,7 @@
 #include <memory_resource>
 #include <string>
 
+#include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "layout/layout.hpp"
@@ -25,6 +26,8 @@ struct RunSummary {
     double field_ms = 0;
     const Layout* layout = nullptr;            // from the layout stage on
     double layout_ms = 0;
+    const Divisions* divisions = nullptr;      // from the divisions stage on
+    double divisions_ms = 0;
 };
 
 void write_report(const RunSummary& run, std::pmr::string& out);

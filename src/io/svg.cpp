@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kWidth = 800;   // pixels across the domain
 constexpr double kMargin = 20;
+constexpr double kLabelSize = kWidth / 80;  // font size of the division labels: small, still readable
 
 // Maps domain coordinates onto the picture.
 struct Frame {
@@ -216,6 +217,13 @@ void block_entry_points(std::pmr::string& out, const Frame& f, const Layout& l, 
     }
 }
 
+// A block's boundary as the points of a <polygon>.
+void block_points(std::pmr::string& out, const Frame& f, const Layout& l, const LayoutBlock& block) {
+    for (int32_t e = 0; e < block.count; ++e)
+        block_entry_points(out, f, l, l.block_arcs[std::size_t(block.first + e)]);
+    if (out.back() == ' ') out.pop_back();
+}
+
 void draw_blocks(std::pmr::string& out, const Frame& f, const Layout& l) {
     char buffer[160];
     for (std::size_t b = 0; b < l.blocks.size(); ++b) {
@@ -225,9 +233,7 @@ void draw_blocks(std::pmr::string& out, const Frame& f, const Layout& l) {
         out += "<polygon fill=\"";
         out += colour;
         out += "\" stroke=\"none\" points=\"";
-        for (int32_t e = 0; e < block.count; ++e)
-            block_entry_points(out, f, l, l.block_arcs[std::size_t(block.first + e)]);
-        if (out.back() == ' ') out.pop_back();
+        block_points(out, f, l, block);
         std::snprintf(buffer, sizeof buffer, "\"><title>block %zu, area %.6g, corners %d %d %d %d</title></polygon>\n",
                       b, block.area, int(block.corners[0]), int(block.corners[1]), int(block.corners[2]),
                       int(block.corners[3]));
@@ -235,23 +241,98 @@ void draw_blocks(std::pmr::string& out, const Frame& f, const Layout& l) {
     }
 }
 
-// The arcs inside the domain (interior) or on its loops and features, as one path: a subpath per arc.
-void draw_arcs(std::pmr::string& out, const Frame& f, const Layout& l, bool interior, const char* colour,
-               const char* width) {
-    out += "<path fill=\"none\" stroke=\"";
-    out += colour;
-    out += "\" stroke-width=\"";
-    out += width;
-    out += "\" stroke-linejoin=\"round\" d=\"";
-    for (const LayoutArc& a : l.arcs) {
-        bool inside = a.kind != ArcKind::boundary && a.kind != ArcKind::feature;
-        if (inside != interior) continue;
+// The arcs wanted(arc index) picks, as one path of the given stroke attributes: a subpath per arc.
+template <class Wanted>
+void draw_arcs(std::pmr::string& out, const Frame& f, const Layout& l, Wanted&& wanted, const char* stroke) {
+    out += "<path fill=\"none\" ";
+    out += stroke;
+    out += " stroke-linejoin=\"round\" d=\"";
+    for (std::size_t i = 0; i < l.arcs.size(); ++i) {
+        if (!wanted(i)) continue;
+        const LayoutArc& a = l.arcs[i];
         for (int32_t k = 0; k < a.count; ++k) {
             Vec2 p = l.points[std::size_t(a.first + k)];
             put(out, k == 0 ? "M%.2f %.2f" : "L%.2f %.2f", f.x(p), f.y(p));
         }
     }
     out += "\"/>\n";
+}
+
+// The transition blocks over their fills: hatched, outlined thick, and their group titled with
+// their indices, so a reader finds them where the grid templates gave way.
+void draw_transition_blocks(std::pmr::string& out, const Frame& f, const Layout& l, const Divisions& d) {
+    if (d.transition_blocks.empty()) return;
+    out += "<defs><pattern id=\"transition-hatch\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" "
+           "patternTransform=\"rotate(45)\"><path d=\"M0 0V8\" stroke=\"#6a3d9a\" stroke-width=\"1.5\"/>"
+           "</pattern></defs>\n<g fill=\"url(#transition-hatch)\" stroke=\"#6a3d9a\" stroke-width=\"3.5\" "
+           "stroke-linejoin=\"round\"><title>transition blocks (a 3-5 singularity pair inside each):";
+    char buffer[96];
+    for (int32_t b : d.transition_blocks) {
+        std::snprintf(buffer, sizeof buffer, " %d", int(b));
+        out += buffer;
+    }
+    out += "</title>\n";
+    for (int32_t b : d.transition_blocks) {
+        out += "<polygon points=\"";
+        block_points(out, f, l, l.blocks[std::size_t(b)]);
+        std::snprintf(buffer, sizeof buffer, "\"><title>transition block %d</title></polygon>\n", int(b));
+        out += buffer;
+    }
+    out += "</g>\n";
+}
+
+// The point halfway along an arc's polyline, by length, where its label goes, and the unit
+// direction of the arc there.
+struct ArcMiddle {
+    Vec2 at, along;
+};
+
+ArcMiddle arc_middle(const Layout& l, const LayoutArc& a) {
+    const Vec2* p = l.points.data() + a.first;
+    auto piece = [&](int32_t k) { return std::sqrt(dot(p[k + 1] - p[k], p[k + 1] - p[k])); };
+    double left = 0;
+    for (int32_t k = 0; k + 1 < a.count; ++k) left += piece(k);
+    left *= 0.5;
+    for (int32_t k = 0; k + 1 < a.count; ++k) {
+        double length = piece(k);
+        if (length > 0 && left <= length)
+            return {p[k] + (left / length) * (p[k + 1] - p[k]), (1 / length) * (p[k + 1] - p[k])};
+        left -= length;
+    }
+    return {p[a.count - 1], {0, 0}};
+}
+
+// Each arc's "(target, n)" at its middle, as the paper's Fig. 22 writes them; a white halo
+// keeps the text readable over the block colours and the lines. A loop's label moves into
+// the domain (on the arc's left) by its own extent across the arc, so that none is cut off
+// at the picture's edge.
+void draw_division_labels(std::pmr::string& out, const Frame& f, const Layout& l, const Divisions& d) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer,
+                  "<g font-family=\"sans-serif\" font-size=\"%.1f\" text-anchor=\"middle\" "
+                  "dominant-baseline=\"central\" fill=\"#1a1a1a\" stroke=\"white\" stroke-width=\"%.1f\" "
+                  "stroke-linejoin=\"round\" paint-order=\"stroke\">\n",
+                  kLabelSize, kLabelSize / 4);
+    out += buffer;
+    for (std::size_t i = 0; i < l.arcs.size(); ++i) {
+        if (l.arcs[i].count < 1) continue;
+        char label[48];
+        int chars = std::snprintf(label, sizeof label, "(%.1f, %d)", d.target[i], int(d.n[i]));
+        ArcMiddle m = arc_middle(l, l.arcs[i]);
+        double x = f.x(m.at), y = f.y(m.at);
+        if (l.arcs[i].kind == ArcKind::boundary) {
+            // The left normal (-along.y, along.x) in the picture, whose y runs downwards.
+            double nx = -m.along.y, ny = -m.along.x;
+            double half_width = 0.3 * kLabelSize * chars, half_height = 0.6 * kLabelSize;
+            double shift = std::fabs(nx) * half_width + std::fabs(ny) * half_height + 0.3 * kLabelSize;
+            x += shift * nx;
+            y += shift * ny;
+        }
+        std::snprintf(buffer, sizeof buffer, "<text x=\"%.2f\" y=\"%.2f\">%s<title>arc %zu: target %.4g, n %d</title></text>\n",
+                      x, y, label, i, d.target[i], int(d.n[i]));
+        out += buffer;
+    }
+    out += "</g>\n";
 }
 
 void draw_layout_nodes(std::pmr::string& out, const Frame& f, const CrossField& field, const Layout& l) {
@@ -318,12 +399,23 @@ void write_field_svg(const Domain& d, const TriMesh& m, const CrossField& field,
 }
 
 void write_layout_svg(const Domain& d, const TriMesh&, const CrossField& field, const Layout& l,
-                      std::pmr::string& out) {
+                      const Divisions* divisions, std::pmr::string& out) {
     Frame f(d);
-    open_picture(out, f, "layout", d);
+    open_picture(out, f, divisions ? "divisions" : "layout", d);
     draw_blocks(out, f, l);
-    draw_arcs(out, f, l, true, "#404040", "1.2");
-    draw_arcs(out, f, l, false, "#000000", "2.5");
+    if (divisions) draw_transition_blocks(out, f, l, *divisions);
+    // An arc of no division (a collapsed thin block) is drawn dashed, whatever it lies on.
+    auto collapsed = [&](std::size_t i) { return divisions && divisions->n[i] == 0; };
+    auto on_domain = [&](std::size_t i) {
+        return l.arcs[i].kind == ArcKind::boundary || l.arcs[i].kind == ArcKind::feature;
+    };
+    draw_arcs(out, f, l, [&](std::size_t i) { return !on_domain(i) && !collapsed(i); },
+              "stroke=\"#404040\" stroke-width=\"1.2\"");
+    draw_arcs(out, f, l, [&](std::size_t i) { return on_domain(i) && !collapsed(i); },
+              "stroke=\"#000000\" stroke-width=\"2.5\"");
+    if (divisions && divisions->zero_segments > 0)
+        draw_arcs(out, f, l, collapsed, "stroke=\"#404040\" stroke-width=\"1.2\" stroke-dasharray=\"5 4\"");
+    if (divisions) draw_division_labels(out, f, l, *divisions);
     draw_layout_nodes(out, f, field, l);
     out += "</svg>\n";
 }

@@ -3,6 +3,7 @@
 #include <memory_resource>
 #include <string>
 
+#include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "layout/layout.hpp"
@@ -26,8 +27,11 @@ void write_field_svg(const Domain& domain, const TriMesh& mesh, const CrossField
 // The block layout: each block a <polygon> of its own light colour (golden-angle hues, so
 // neighbours differ), interior arcs as thin dark lines, loops and features black and
 // thicker, singular points as dots (k = -1 blue, +1 red), field corners as squares coloured
-// by n_c, T-junctions and landing points as small white circles.
+// by n_c, T-junctions and landing points as small white circles. With divisions (not null)
+// also a "(target, n)" label at the middle of each arc (paper Fig. 22), arcs of n = 0
+// dashed, and the transition blocks outlined thick and hatched, their group titled with
+// their indices.
 void write_layout_svg(const Domain& domain, const TriMesh& mesh, const CrossField& field, const Layout& layout,
-                      std::pmr::string& out);
+                      const Divisions* divisions, std::pmr::string& out);
 
 }  // namespace crossblock

@@ -93,7 +93,7 @@ void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* fiel
     if (field) write_field_data(m, *field, out);
 }
 
-void write_layout_vtk(const Domain& d, const Layout& l, std::pmr::string& out) {
+void write_layout_vtk(const Domain& d, const Layout& l, const Divisions* divisions, std::pmr::string& out) {
     std::pmr::memory_resource* m = out.get_allocator().resource();
     int64_t arcs = int64_t(l.arcs.size()), nodes = int64_t(l.nodes.size());
     // Each node's point: an end of an arc at it (the polylines start and end on their nodes).
@@ -162,6 +162,16 @@ void write_layout_vtk(const Domain& d, const Layout& l, std::pmr::string& out) {
     values.assign(std::size_t(arcs), -1);
     for (const LayoutNode& n : l.nodes) values.push_back(int32_t(n.kind));
     write_int_cell_data("node_kind", values, out);
+    if (!divisions) return;
+    values.assign(divisions->n.begin(), divisions->n.end());
+    values.resize(std::size_t(arcs + nodes), -1);
+    write_int_cell_data("divisions", values, out);
+    out += "SCALARS target double 1\nLOOKUP_TABLE default\n";
+    for (double t : divisions->target) {
+        append_number(out, t);
+        out += '\n';
+    }
+    for (int64_t i = 0; i < nodes; ++i) out += "-1\n";
 }
 
 }  // namespace crossblock

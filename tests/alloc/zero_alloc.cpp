@@ -1,4 +1,4 @@
-// Proves design §4: parsing, decomposing (to the block layout), reporting and writing touch no global heap at all.
+// Proves design §4: parsing, decomposing (to the division numbers), reporting and writing touch no global heap at all.
 //
 // The global operator new/delete (every variant) and malloc/calloc/realloc/free/aligned_alloc/
 // posix_memalign/memalign/valloc/pvalloc are replaced here and count the calls made while a
@@ -317,14 +317,15 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
-    options.until = CB_STAGE_LAYOUT;  // the last stage that exists so far
+    options.until = CB_STAGE_DIVISIONS;  // the last stage that exists so far
     if (cb_decompose(ctx, g, &options, &r) != CB_OK || cb_result_stage(r, &stage) != CB_OK ||
-        stage != CB_STAGE_LAYOUT) {
+        stage != CB_STAGE_DIVISIONS) {
         *why = cb_context_errmsg(ctx);
         return;
     }
     if (cb_result_report(r, &text, &length) != CB_OK || length == 0 ||
-        std::strstr(text, "\"status\": \"ok\"") == nullptr || std::strstr(text, "\"layout\": {") == nullptr) {
+        std::strstr(text, "\"status\": \"ok\"") == nullptr || std::strstr(text, "\"layout\": {") == nullptr ||
+        std::strstr(text, "\"divisions\": {") == nullptr) {
         *why = "report";
         return;
     }
@@ -379,6 +380,19 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     if (cb_result_layout_node(r, nodes, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_ERR_USAGE ||
         cb_result_block_side(r, 0, 4, &side, &n) != CB_ERR_USAGE) {
         *why = "layout view out of range";
+        return;
+    }
+    // Every divisions view, the last arc and block; then one out of range.
+    int32_t status = -1, sides[4] = {-1, -1, -1, -1}, transition = -1;
+    double objective = -1;
+    if (cb_result_divisions_summary(r, &status, &objective, nullptr, nullptr, nullptr, nullptr) != CB_OK ||
+        objective < 0 || cb_result_segment_divisions(r, arcs - 1, nullptr, nullptr, &n) != CB_OK || n < 0 ||
+        cb_result_block_divisions(r, blocks - 1, sides, &transition) != CB_OK || sides[3] < 0 || transition < 0) {
+        *why = "divisions views";
+        return;
+    }
+    if (cb_result_segment_divisions(r, arcs, nullptr, nullptr, &n) != CB_ERR_USAGE) {
+        *why = "divisions view out of range";
         return;
     }
     *ok = true;

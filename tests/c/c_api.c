@@ -115,16 +115,21 @@ static void test_decompose_and_report(cb_context* ctx) {
     CHECK(cb_result_svg(r, &svg, &length) == CB_OK);
     CHECK(svg != NULL && starts_with(svg, "<svg"));
 
-    /* The layout stage runs in the fixed buffer too; the stages after it do not exist yet. */
+    /* The layout and divisions stages run in the fixed buffer too; the mesh stage does not
+       exist yet. */
     options.until = CB_STAGE_LAYOUT;
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
     CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_LAYOUT);
     options.until = CB_STAGE_DIVISIONS;
+    CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
+    CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_DIVISIONS);
+    options.until = CB_STAGE_MESH;
     r = (cb_result*)&options;
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_NOT_IMPLEMENTED);
     CHECK(r == NULL);
     CHECK(strstr(cb_context_errmsg(ctx), "not implemented") != NULL);
-    CHECK(strstr(cb_context_errmsg(ctx), "the divisions stage") != NULL);
+    CHECK(strstr(cb_context_errmsg(ctx), "the mesh stage") != NULL);
+    CHECK(strstr(cb_context_errmsg(ctx), "--until divisions") != NULL);
 }
 
 static void test_parse_error(cb_context* ctx) {
@@ -617,6 +622,137 @@ static void test_layout(const char* folder) {
     cb_context_destroy(ctx);
 }
 
+/* Valid divisions seen from C: every block a grid (opposite sides' sums equal) or a transition
+   block (each pair differing by one), its side sums those of its arcs, loops and features
+   with n >= 1, rounded the target rounded, and the summary's counts agreeing. */
+static void check_divisions(const cb_result* r, const char* name) {
+    int32_t arcs = 0, blocks = 0, status = -1, transitions = -1, zeros = -1, i, s, e;
+    int32_t bad_arcs = 0, bad_sides = 0, bad_templates = 0, flagged = 0, zero_arcs = 0;
+    double objective = -1, bound = -1, sum = 0;
+    int64_t nodes = -1;
+
+    CHECK(cb_result_layout_counts(r, NULL, &arcs, &blocks, NULL, NULL) == CB_OK);
+    CHECK(cb_result_divisions_summary(r, &status, &objective, &bound, &nodes, &transitions, &zeros) == CB_OK);
+    CHECK(status == CB_DIVISIONS_OPTIMAL || status == CB_DIVISIONS_FEASIBLE);
+    CHECK(nodes >= 0 && transitions >= 0 && zeros >= 0);
+    CHECK(bound <= objective + 1e-9 * (objective > 1 ? objective : 1));
+    for (i = 0; i < arcs; ++i) {
+        int32_t kind = -1, rounded = -1, n = -1;
+        double target = -1;
+        if (cb_result_segment_divisions(r, i, &target, &rounded, &n) != CB_OK ||
+            cb_result_layout_arc(r, i, &kind, NULL, NULL, NULL, NULL, NULL) != CB_OK || !(target > 0) || n < 0 ||
+            rounded != (int32_t)(target + 0.5) || (kind != CB_ARC_INTERIOR && n < 1)) {
+            ++bad_arcs;
+            continue;
+        }
+        zero_arcs += n == 0;
+        sum += (n > target ? n - target : target - n) / (target > 1 ? target : 1);
+    }
+    for (i = 0; i < blocks; ++i) {
+        int32_t sides[4] = {-1, -1, -1, -1}, transition = -1, d02, d13;
+        if (cb_result_block_divisions(r, i, sides, &transition) != CB_OK) {
+            ++bad_sides;
+            continue;
+        }
+        for (s = 0; s < 4; ++s) {
+            const int32_t* side = NULL;
+            int32_t n = 0, total = 0;
+            if (cb_result_block_side(r, i, s, &side, &n) != CB_OK) {
+                ++bad_sides;
+                continue;
+            }
+            for (e = 0; e < n; ++e) {
+                int32_t k = -1;
+                cb_result_segment_divisions(r, side[e] / 2, NULL, NULL, &k);
+                total += k;
+            }
+            bad_sides += total != sides[s];
+        }
+        d02 = sides[0] > sides[2] ? sides[0] - sides[2] : sides[2] - sides[0];
+        d13 = sides[1] > sides[3] ? sides[1] - sides[3] : sides[3] - sides[1];
+        if (transition == 1) {
+            ++flagged;
+            bad_templates += d02 != 1 || d13 != 1;
+        } else {
+            bad_templates += transition != 0 || d02 != 0 || d13 != 0;
+        }
+    }
+    if (bad_arcs || bad_sides || bad_templates)
+        fprintf(stderr, "c_api: %s: bad arcs %d, sides %d, templates %d\n", name, (int)bad_arcs, (int)bad_sides,
+                (int)bad_templates);
+    CHECK(bad_arcs == 0);
+    CHECK(bad_sides == 0);
+    CHECK(bad_templates == 0);
+    CHECK(flagged == transitions);
+    CHECK(zero_arcs == zeros);
+    CHECK(sum > objective - 1e-9 * (sum > 1 ? sum : 1) && sum < objective + 1e-9 * (sum > 1 ? sum : 1));
+}
+
+/* The divisions accessors: usage before the stage, values, ranges, NULL outs. */
+static void test_divisions(const char* folder) {
+    static const char* const names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
+                                        "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
+    cb_context* ctx = NULL;
+    cb_result* r;
+    int32_t status = 99, transitions = 99, zeros = 99, rounded = 99, n = 99, transition = 99;
+    int32_t sides[4] = {99, 99, 99, 99}, arcs = 0, blocks = 0;
+    double objective = 99, bound = 99, target = 99;
+    int64_t nodes = 99;
+    size_t i;
+
+    CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
+    if (!ctx) return;
+
+    /* Before the divisions stage: CB_ERR_USAGE with a message naming the call, outs left alone. */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_LAYOUT);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_divisions_summary(r, &status, &objective, &bound, &nodes, &transitions, &zeros) ==
+              CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_divisions_summary") != NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "divisions stage") != NULL);
+        CHECK(status == 99 && objective == 99 && bound == 99 && nodes == 99 && transitions == 99 && zeros == 99);
+        CHECK(cb_result_segment_divisions(r, 0, &target, &rounded, &n) == CB_ERR_USAGE);
+        CHECK(target == 99 && rounded == 99 && n == 99);
+        CHECK(cb_result_block_divisions(r, 0, sides, &transition) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_block_divisions") != NULL);
+        CHECK(sides[0] == 99 && sides[3] == 99 && transition == 99);
+    }
+    CHECK(cb_result_divisions_summary(NULL, &status, &objective, &bound, &nodes, &transitions, &zeros) == CB_ERR_USAGE);
+    CHECK(cb_result_segment_divisions(NULL, 0, &target, &rounded, &n) == CB_ERR_USAGE);
+    CHECK(cb_result_block_divisions(NULL, 0, sides, &transition) == CB_ERR_USAGE);
+
+    /* Every example: valid divisions. */
+    for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+        r = decompose_file(ctx, folder, names[i], CB_STAGE_DIVISIONS);
+        CHECK(r != NULL);
+        if (r) check_divisions(r, names[i]);
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+
+    /* Ranges and NULL outs on the disk. */
+    r = decompose_file(ctx, folder, "disk.cbg", CB_STAGE_DIVISIONS);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_layout_counts(r, NULL, &arcs, &blocks, NULL, NULL) == CB_OK);
+        target = 99;
+        rounded = n = 99;
+        CHECK(cb_result_segment_divisions(r, arcs, &target, &rounded, &n) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "out of range: the layout has") != NULL);
+        CHECK(cb_result_segment_divisions(r, -1, &target, &rounded, &n) == CB_ERR_USAGE);
+        CHECK(target == 99 && rounded == 99 && n == 99);
+        CHECK(cb_result_block_divisions(r, blocks, sides, &transition) == CB_ERR_USAGE);
+        CHECK(cb_result_block_divisions(r, -1, sides, &transition) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "index -1 out of range") != NULL);
+        CHECK(sides[0] == 99 && transition == 99);
+        CHECK(cb_result_divisions_summary(r, NULL, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(strcmp(cb_context_errmsg(ctx), "") == 0);
+        CHECK(cb_result_segment_divisions(r, arcs - 1, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_block_divisions(r, blocks - 1, NULL, NULL) == CB_OK);
+    }
+    cb_context_destroy(ctx);
+}
+
 static void test_status_and_version(void) {
     cb_status code;
     CHECK(cb_version_number() == CB_VERSION_NUMBER);
@@ -657,6 +793,7 @@ int main(int argc, char** argv) {
     test_out_of_memory();
     test_field(folder);
     test_layout(folder);
+    test_divisions(folder);
 
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

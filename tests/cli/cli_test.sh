@@ -205,7 +205,7 @@ check "--smooth 0: Poincare-Hopf still holds" has "$OUT" '"poincare_hopf_ok": tr
 # The number of times TEXT occurs in FILE (several may be on one line).
 occurrences() { grep -o -- "$2" "$1" | wc -l | tr -d ' '; }
 # An integer value of the report: json_int FILE KEY (the first "KEY": N in it).
-json_int() { sed -n "s/.*\"$2\": \([0-9-][0-9]*\).*/\1/p" "$1" | head -n 1; }
+json_int() { grep -o "\"$2\": [0-9-][0-9]*" "$1" | head -n 1 | sed 's/.*: //'; }
 
 for name in square disk lshape square_hole naca0012 feature; do
     dir=$TMP/layout_$name
@@ -249,6 +249,46 @@ run 1 "--until layout --plot3d" --until layout --plot3d -o "$TMP/plot3d_layout" 
 check "--plot3d at the layout stage is explained" has "$ERR" "it needs --until mesh"
 check "--plot3d refused: nothing written" empty_dir "$TMP/plot3d_layout"
 
+# --- the divisions stage: exit 0, every file, the report's divisions keys --------------------
+
+for name in square disk lshape square_hole naca0012 feature; do
+    dir=$TMP/divisions_$name
+    run 0 "$name --until divisions" --until divisions --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
+        "$EXAMPLES/$name.cbg"
+    check "$name divisions: SVG of the divisions" has "$dir/$name.svg" "crossblock divisions"
+    check "$name divisions: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name divisions: msh has the triangles" has "$dir/$name.msh" '$Elements'
+    check "$name divisions: vtk is the layout" has "$dir/$name.vtk" "crossblock layout of "
+    check "$name divisions: vtk has the arc kinds" has "$dir/$name.vtk" "SCALARS arc_kind int 1"
+    check "$name divisions: vtk has the divisions" has "$dir/$name.vtk" "SCALARS divisions int 1"
+    check "$name divisions: vtk has the targets" has "$dir/$name.vtk" "SCALARS target double 1"
+    check "$name divisions: report is JSON" json_ok "$dir/$name.json"
+    check "$name divisions: report status ok" has "$dir/$name.json" '"status": "ok"'
+    for key in '"divisions": {"segments": [0-9]*, "status": "\(optimal\|feasible\)"' '"objective": ' \
+        '"max_relative_deviation": ' '"bound": ' '"gap": ' '"nodes": ' '"pivots": ' '"components": ' \
+        '"zero_segments": ' '"transition_blocks": \[' '"divisions": [0-9]' '"layout": {"separatrices": '; do
+        check "$name divisions: report has $key" has "$dir/$name.json" "$key"
+    done
+    check "$name divisions: no mesh key" lacks "$dir/$name.json" '"mesh"'
+    # A segment per arc; a label per arc in the picture, and a divisions value per VTK cell.
+    arcs=$(json_int "$dir/$name.json" arcs)
+    nodes=$(json_int "$dir/$name.json" nodes)
+    check "$name divisions: a segment per arc ($arcs)" same_text "$(json_int "$dir/$name.json" segments)" "$arcs"
+    check "$name divisions: a (target, n) label per arc" same_text "$(occurrences "$dir/$name.svg" '<text ')" "$arcs"
+    check "$name divisions: vtk divisions on every cell" same_text \
+        "$(sed -n '/^SCALARS divisions int 1$/,/^SCALARS target/p' "$dir/$name.vtk" | grep -c '^-\{0,1\}[0-9][0-9]*$')" \
+        "$((arcs + nodes))"
+done
+run 0 "--until divisions --report -" --until divisions --quiet --report - "$EXAMPLES/naca0012.cbg"
+check "--until divisions --report -: JSON on stdout" json_ok "$OUT"
+check "--until divisions --report -: the divisions' keys" has "$OUT" '"divisions": {"segments": '
+check "--until divisions --report -: nothing on stderr" test ! -s "$ERR"
+run 1 "--until divisions --plot3d" --until divisions --plot3d -o "$TMP/plot3d_divisions" "$EXAMPLES/square.cbg"
+check "--plot3d at the divisions stage is explained" has "$ERR" "it needs --until mesh"
+check "--plot3d refused: nothing written" empty_dir "$TMP/plot3d_divisions"
+run 0 "--help names the stage to stop at" --help
+check "--help says mesh is not implemented" has "$OUT" "not implemented yet: stop at divisions"
+
 # --- a stage that does not exist yet: exit 3 ----------------------------------------------
 
 run 3 "default until (mesh)" --report "$TMP/mesh.json" "$EXAMPLES/square.cbg"
@@ -260,10 +300,10 @@ check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": 
 status=$(status_of "$TMP/mesh.json")
 message=$(head -n 1 "$ERR")
 check "mesh: failure status holds the message" same_text "$status" "$message"
-check "mesh: the message names the first missing stage" has "$ERR" "the divisions stage is not implemented"
-check "mesh: the message says where to stop" has "$ERR" "--until layout"
-run 3 "--until divisions" --until divisions "$EXAMPLES/square.cbg"
-check "divisions: names the stage" has "$ERR" "the divisions stage is not implemented"
+check "mesh: the message names the missing stage" has "$ERR" "the mesh stage is not implemented"
+check "mesh: the message says where to stop" has "$ERR" "--until divisions"
+run 3 "--until mesh" --until mesh "$EXAMPLES/square.cbg"
+check "--until mesh: names the stage" has "$ERR" "the mesh stage is not implemented"
 run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh --vtk -o "$TMP/tri" "$EXAMPLES/square_hole.cbg"
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
@@ -271,7 +311,7 @@ check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GR
 run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
 check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
 run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
-check "--report - on failure prints the failure report" has "$OUT" '"status": "the divisions stage is not implemented'
+check "--report - on failure prints the failure report" has "$OUT" '"status": "the mesh stage is not implemented'
 run 3 "surface input" --until geometry "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 

@@ -2,7 +2,8 @@
 ! geometry stage, every result accessor of this version (stage, geometry, report, SVG; the
 ! triangulation, its adjacency, MSH and VTK once that stage runs; the cross-field's counts,
 ! singularities, corners and crosses, 1-based, with Poincare-Hopf; the layout's counts, nodes,
-! arcs, blocks and block sides, 1-based, chained corner to corner), a progress callback that
+! arcs, blocks and block sides, 1-based, chained corner to corner; the divisions' summary, per
+! arc and per block, 1-based, every block a grid or a transition), a progress callback that
 ! goes on or cancels, a metric callback, the version, and the raw cb_* interfaces with their
 ! 0-based indices. Run: fortran_results examples/geometries
 module callbacks
@@ -93,6 +94,12 @@ program test_results
   call test_layout("disk.cbg", 5)
   call test_layout("naca0012.cbg", -1)
   call test_layout("feature.cbg", -1)
+  call test_divisions_before_the_stage()
+  call test_divisions("square.cbg")
+  call test_divisions("lshape.cbg")
+  call test_divisions("disk.cbg")
+  call test_divisions("naca0012.cbg")
+  call test_divisions("feature.cbg")
   call test_raw_interfaces()
 
   call cbf_context_destroy(ctx)
@@ -119,6 +126,8 @@ contains
     call check(o%size == 0 .and. o%w1 == -1 .and. o%w2 == -1, "default size 0, w1 -1, w2 -1")
     call check(o%min_angle_deg == 28, "default min angle 28")
     call check(o%max_vertices == 50000000_c_int64_t, "default max vertices 50000000")
+    call check(o%max_division_nodes == 200000_c_int64_t, "default max division nodes 200000")
+    call check(o%max_division_seconds == 0, "default max division seconds 0 (none)")
     call check(.not. c_associated(o%progress_user), "no progress user")
   end subroutine test_options
 
@@ -633,6 +642,149 @@ contains
                       name // ": raw side 4 does not exist")
     call cbf_context_destroy(heap)
   end subroutine test_layout
+
+  ! Before the divisions stage every divisions accessor is CB_ERR_USAGE, and the outs say "nothing".
+  subroutine test_divisions_before_the_stage()
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    integer :: status, rounded, n, n_sides(4)
+    real(c_double) :: target
+    logical :: transition
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/square.cbg", g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
+    call check_status(ierr, CB_OK, "decompose the square until layout")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    status = 7
+    call cbf_result_divisions_summary(r, status=status, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no divisions summary at the layout stage")
+    call check(status == -1, "and status -1")
+    call check(index(cbf_context_errmsg(heap), "divisions stage") > 0, "the message names the divisions stage")
+    call cbf_result_segment_divisions(r, 1, target, rounded, n, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no segment divisions at the layout stage")
+    call check(target == 0 .and. rounded == -1 .and. n == -1, "and target 0, rounded and n -1")
+    transition = .true.
+    call cbf_result_block_divisions(r, 1, n_sides, transition, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no block divisions at the layout stage")
+    call check(all(n_sides == -1) .and. .not. transition, "and sides -1, no transition")
+    call cbf_context_destroy(heap)
+  end subroutine test_divisions_before_the_stage
+
+  ! The divisions of an example, seen from Fortran: every block a grid (opposite sides equal) or
+  ! a transition block (each pair differing by one), its side sums those of its arcs, loops and
+  ! features with n >= 1, the summary's counts agreeing, 0 and past-the-end numbers refused,
+  ! and the raw interfaces' 0-based equivalents.
+  subroutine test_divisions(name)
+    character(len=*), intent(in) :: name
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    integer, allocatable :: arc_n(:), arcs(:)
+    integer :: narcs, blocks, status, transitions, zeros, i, s, kind, rounded, n_sides(4), flagged
+    integer :: bad_arcs, bad_sides, bad_templates
+    integer(c_int32_t) :: raw_status, raw_transitions, raw_zeros, raw_rounded, raw_n, raw_sides(4), raw_transition
+    integer(c_int64_t) :: nodes, raw_nodes
+    real(c_double) :: objective, bound, target, deviations, raw_objective, raw_bound, raw_target
+    logical :: transition
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/" // name, g)
+    call cbf_decompose(heap, g, r, until=CB_STAGE_DIVISIONS, ierr=ierr)
+    call check_status(ierr, CB_OK, name // ": decompose until divisions")
+    if (ierr /= CB_OK) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    call check(cbf_result_stage(r) == CB_STAGE_DIVISIONS, name // ": the stage completed is divisions")
+    call cbf_result_layout_counts(r, arcs=narcs, blocks=blocks)
+    call cbf_result_divisions_summary(r, status, objective, bound, nodes, transitions, zeros, ierr)
+    call check_status(ierr, CB_OK, name // ": divisions summary")
+    call check(status == CB_DIVISIONS_OPTIMAL .or. status == CB_DIVISIONS_FEASIBLE, name // ": a CB_DIVISIONS_* status")
+    call check(nodes >= 0 .and. bound <= objective + 1e-9_c_double * max(1.0_c_double, objective), &
+               name // ": nodes >= 0, bound <= objective")
+
+    ! Arcs 1..narcs: n >= 0, >= 1 on loops and features; rounded is the target rounded.
+    allocate(arc_n(narcs))
+    bad_arcs = 0
+    deviations = 0
+    do i = 1, narcs
+      call cbf_result_segment_divisions(r, i, target, rounded, arc_n(i), ierr)
+      call cbf_result_layout_arc(r, i, kind)
+      if (ierr /= CB_OK .or. .not. (target > 0) .or. arc_n(i) < 0 .or. rounded /= nint(target)) then
+        bad_arcs = bad_arcs + 1
+      else if (kind /= CB_ARC_INTERIOR .and. arc_n(i) < 1) then
+        bad_arcs = bad_arcs + 1
+      end if
+      deviations = deviations + abs(arc_n(i) - target) / max(target, 1.0_c_double)
+    end do
+    call check(bad_arcs == 0, name // ": arcs with n >= 0, >= 1 on loops and features, rounded targets")
+    call check(count(arc_n == 0) == zeros, name // ": the summary counts the arcs with n = 0")
+    call check(abs(deviations - objective) <= 1e-9_c_double * max(1.0_c_double, objective), &
+               name // ": the objective is the sum of |n - target| / max(target, 1)")
+
+    ! Blocks 1..blocks: side s (1 to 4) sums its arcs; a grid or a transition template.
+    bad_sides = 0
+    bad_templates = 0
+    flagged = 0
+    do i = 1, blocks
+      call cbf_result_block_divisions(r, i, n_sides, transition, ierr)
+      if (ierr /= CB_OK) then
+        bad_sides = bad_sides + 1
+        cycle
+      end if
+      do s = 1, 4
+        call cbf_result_block_side(r, i, s, arcs)
+        if (sum_of(arc_n, arcs) /= n_sides(s)) bad_sides = bad_sides + 1
+      end do
+      if (transition) then
+        flagged = flagged + 1
+        if (abs(n_sides(1) - n_sides(3)) /= 1 .or. abs(n_sides(2) - n_sides(4)) /= 1) bad_templates = bad_templates + 1
+      else
+        if (n_sides(1) /= n_sides(3) .or. n_sides(2) /= n_sides(4)) bad_templates = bad_templates + 1
+      end if
+    end do
+    call check(bad_sides == 0, name // ": block sides sum the divisions of their arcs")
+    call check(bad_templates == 0, name // ": every block a grid or a transition block")
+    call check(flagged == transitions, name // ": the summary counts the transition blocks")
+
+    ! Out of range, on both sides: numbers are 1-based.
+    call cbf_result_segment_divisions(r, 0, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": arc 0 does not exist (1-based)")
+    call check(index(cbf_context_errmsg(heap), "index -1 out of range") > 0, name // ": C's message names index -1")
+    call cbf_result_segment_divisions(r, narcs + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": arc narcs + 1 does not exist")
+    call cbf_result_block_divisions(r, 0, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": block 0 does not exist (1-based)")
+    call cbf_result_block_divisions(r, blocks + 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": block blocks + 1 does not exist")
+
+    ! The raw interfaces: 0-based, the friendly numbers minus 1.
+    call check_status(int(cb_result_divisions_summary(r%ptr, raw_status, raw_objective, raw_bound, raw_nodes, &
+                                                      raw_transitions, raw_zeros)), CB_OK, name // ": raw summary")
+    call check(raw_status == status .and. raw_objective == objective .and. raw_nodes == nodes .and. &
+               raw_zeros == zeros, name // ": raw summary is the friendly one")
+    call check_status(int(cb_result_segment_divisions(r%ptr, 0_c_int32_t, raw_target, raw_rounded, raw_n)), CB_OK, &
+                      name // ": raw segment 0")
+    call check(raw_n == arc_n(1), name // ": raw segment 0 is friendly arc 1")
+    call check_status(int(cb_result_block_divisions(r%ptr, 0_c_int32_t, raw_sides, raw_transition)), CB_OK, &
+                      name // ": raw block 0")
+    call cbf_result_block_divisions(r, 1, n_sides, transition)
+    call check(all(raw_sides == n_sides) .and. (raw_transition /= 0 .eqv. transition), &
+               name // ": raw block 0 is friendly block 1")
+    call check_status(int(cb_result_segment_divisions(r%ptr, int(narcs, c_int32_t), raw_target, raw_rounded, raw_n)), &
+                      CB_ERR_USAGE, name // ": raw segment narcs does not exist")
+    call cbf_context_destroy(heap)
+  end subroutine test_divisions
+
+  ! The sum of n over the given arc numbers.
+  pure function sum_of(n, arcs) result(total)
+    integer, intent(in) :: n(:), arcs(:)
+    integer :: total
+    total = sum(n(arcs))
+  end function sum_of
 
   ! The raw layer: C's names, arguments and 0-based indices.
   subroutine test_raw_interfaces()

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Runs the examples (examples/c/decompose.c, examples/fortran/decompose.f90), built in the
 # tree or against an installation: each decomposes the default NACA 0012 and a file given
-# on the command line until the layout, prints counts, the blocks and the report, and exits
-# 2 with the message on bad input.
+# on the command line until the divisions, prints counts, the blocks, their sides' divisions
+# and the report, and exits 2 with the message on bad input.
 # Usage (from the repository root): sh tests/install/run_examples.sh PROGRAM...
 set -u
 if [ $# -eq 0 ]; then
@@ -41,6 +41,9 @@ for program in "$@"; do
         "examples/geometries/naca0012.cbg: loops 2 (holes 1), features 0, corners 5" out
     check "$program" "the default input's layout" 0 '  layout: ' out
     check "$program" "the default input's report has the layout" 0 '"layout": {"separatrices": ' out
+    check "$program" "the default input's divisions" 0 '  divisions: ' out
+    check "$program" "the default input's block sides" 0 '  block 1: sides divided ' out
+    check "$program" "the default input's report has the divisions" 0 '"divisions": {"segments": ' out
     check "$program" "a file given" 0 '"input": "examples/geometries/feature.cbg"' out \
         examples/geometries/feature.cbg
     check "$program" "bad input" 2 "$TMP/bad.cbg:4:9: error: " err "$TMP/bad.cbg"

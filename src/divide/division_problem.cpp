@@ -1,0 +1,54 @@
+// The division problem's objective and template checks (paper §7, Fig. 21).
+#include "divide/division_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossblock {
+
+double division_weight(double target) { return 1.0 / std::max(target, 1.0); }
+
+double division_objective(const DivisionProblem& problem, const int32_t* n) {
+    double sum = 0;
+    for (int32_t e = 0; e < problem.segments(); ++e)
+        sum += std::fabs(n[e] - problem.target[std::size_t(e)]) * division_weight(problem.target[std::size_t(e)]);
+    return sum;
+}
+
+namespace {
+
+int64_t side_sum(const DivisionProblem& problem, int32_t block, int32_t side, const int32_t* n) {
+    int64_t sum = 0;
+    for (int32_t i = problem.side_start[std::size_t(4 * block + side)]; i < problem.side_start[std::size_t(4 * block + side + 1)]; ++i)
+        sum += n[problem.side_segments[std::size_t(i)]];
+    return sum;
+}
+
+bool within_bounds(const DivisionProblem& problem, const int32_t* n) {
+    for (int32_t e = 0; e < problem.segments(); ++e)
+        if (n[e] < problem.lower[std::size_t(e)] || n[e] > problem.upper[std::size_t(e)]) return false;
+    return true;
+}
+
+// A block that keeps a division in one direction at least (division_problem.hpp).
+bool keeps_a_direction(const DivisionProblem& problem, int32_t block, const int32_t* n) {
+    return side_sum(problem, block, 0, n) + side_sum(problem, block, 1, n) > 0;
+}
+
+}  // namespace
+
+bool meets_grid_templates(const DivisionProblem& problem, const int32_t* n) {
+    if (!within_bounds(problem, n)) return false;
+    for (int32_t b = 0; b < problem.blocks(); ++b)
+        if (side_sum(problem, b, 0, n) != side_sum(problem, b, 2, n) ||
+            side_sum(problem, b, 1, n) != side_sum(problem, b, 3, n) || !keeps_a_direction(problem, b, n))
+            return false;
+    return true;
+}
+
+bool meets_transition_template(const DivisionProblem& problem, int32_t block, const int32_t* n) {
+    return std::llabs(side_sum(problem, block, 0, n) - side_sum(problem, block, 2, n)) == 1 &&
+           std::llabs(side_sum(problem, block, 1, n) - side_sum(problem, block, 3, n)) == 1;
+}
+
+}  // namespace crossblock

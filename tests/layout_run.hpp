@@ -1,0 +1,45 @@
+// Test helper: a format v1 text through every stage up to the layout, on one arena, keeping a failure's message.
+#pragma once
+#include <memory_resource>
+#include <optional>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "core/failure.hpp"
+#include "field/cross_field.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/metric.hpp"
+#include "layout/layout_stage.hpp"
+#include "mesh/triangulate.hpp"
+#include "read_domain.hpp"
+
+namespace cbtest {
+
+// `error` is the failure's message, empty when the layout was built.
+struct LayoutRun {
+    std::pmr::monotonic_buffer_resource arena;
+    crossblock::Domain domain{&arena};
+    std::optional<crossblock::TriMesh> mesh;
+    std::optional<crossblock::CrossField> field;
+    std::optional<crossblock::Layout> layout;
+    std::string error;
+
+    explicit LayoutRun(const std::string& text) {
+        const Outcome read = read_into(domain, text);
+        REQUIRE_MESSAGE(read.ok, read.message);
+        try {
+            crossblock::Metric metric(domain);
+            mesh.emplace(crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &arena));
+            crossblock::FieldOptions fo;
+            fo.w1 = domain.w1;
+            fo.w2 = domain.w2;
+            field.emplace(crossblock::compute_cross_field(domain, *mesh, metric, fo, &arena));
+            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
+        } catch (const crossblock::Failure& f) {
+            error = f.message();
+        }
+    }
+};
+
+}  // namespace cbtest
