@@ -36,6 +36,7 @@
 #include "layout/layout.hpp"
 #include "layout/layout_stage.hpp"
 #include "mesh/triangulate.hpp"
+#include "../tests/division_refs.hpp"
 
 namespace {
 
@@ -130,26 +131,11 @@ const char* status_name(crossblock::DivisionStatus s) {
     return "?";
 }
 
-// The solution checked from scratch: bounds, then each block's grid or transition template.
+// The solution checked from scratch, against the tests' references: bounds, then each block's
+// grid or transition template.
 bool check_templates(const crossblock::DivisionProblem& p, const crossblock::DivisionSolution& s) {
-    if (int32_t(s.n.size()) != p.segments()) return false;
-    for (int32_t e = 0; e < p.segments(); ++e)
-        if (s.n[std::size_t(e)] < p.lower[std::size_t(e)] || s.n[std::size_t(e)] > p.upper[std::size_t(e)])
-            return false;
-    std::vector<uint8_t> transition(std::size_t(p.blocks()), 0);
-    for (int32_t b : s.transition_blocks) transition[std::size_t(b)] = 1;
-    for (int32_t b = 0; b < p.blocks(); ++b) {
-        if (transition[std::size_t(b)]) {
-            if (!crossblock::meets_transition_template(p, b, s.n.data())) return false;
-            continue;
-        }
-        int64_t side[4] = {0, 0, 0, 0};
-        for (int32_t k = 0; k < 4; ++k)
-            for (int32_t i = p.side_start[std::size_t(4 * b + k)]; i < p.side_start[std::size_t(4 * b + k + 1)]; ++i)
-                side[k] += s.n[std::size_t(p.side_segments[std::size_t(i)])];
-        if (side[0] != side[2] || side[1] != side[3]) return false;
-    }
-    return true;
+    return int32_t(s.n.size()) == p.segments() && cbtest::ref_bounds(p, s.n.data()) &&
+           cbtest::ref_unmet_block(p, s.n.data(), s.transition_blocks) == -1;
 }
 
 Row run(const Case& c) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/vec2.hpp"
@@ -251,6 +252,21 @@ inline DomainSpec random_domain(Rng& rng, const RandomDomainOptions& o = {}) {
     return s;
 }
 
+// A random_domain with sizes coarse enough to run the whole pipeline on hundreds of domains.
+// random_domain asks for sizes down to 0.02, and metric sizes down to 0.001, on a domain at
+// most 2 across: meshes of up to millions of triangles. A size of at least 0.05, and h1, h2 of
+// at least 0.04, keep a domain within 40 (metric: 50) sizes across, no finer than the field
+// needs. The C API's and the layout and divisions pipelines' random families share it.
+inline DomainSpec random_pipeline_domain(Rng& rng) {
+    DomainSpec s = random_domain(rng);
+    if (s.size > 0) s.size = std::max(s.size, 0.05);
+    for (MetricSpec& m : s.metric) {
+        m.h1 = std::max(m.h1, 0.04);
+        m.h2 = std::max(m.h2, 0.04);
+    }
+    return s;
+}
+
 // An axis-aligned rectangle with up to max_holes rectangular holes, one per cell of a grid, all
 // coordinates multiples of 1/64 so that areas are exact in double.
 inline DomainSpec random_rect_domain(Rng& rng, int32_t max_holes = 6) {
@@ -327,6 +343,38 @@ inline DomainSpec random_skyline_domain(Rng& rng, int32_t max_columns = 7) {
     }
     s.size = 0.25;
     return s;
+}
+
+// A loop through the points, none of them written as a corner.
+inline LoopSpec loop_of(std::vector<Vec2> points) {
+    LoopSpec l;
+    l.points = std::move(points);
+    l.corner.assign(l.points.size(), 0);
+    return l;
+}
+
+// The shapes the layout issue names, at the uniform size h, with the blocks each must give.
+struct KnownShape {
+    const char* name;
+    DomainSpec spec;
+    std::size_t blocks;
+};
+
+inline std::vector<KnownShape> known_shapes(double h) {
+    std::vector<KnownShape> k(4);
+    k[0] = {"unit square", {}, 1};
+    k[0].spec.outer = loop_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+    k[1] = {"L-shape", {}, 2};
+    k[1].spec.outer = loop_of({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+    k[2] = {"disk", {}, 5};
+    std::vector<Vec2> circle;
+    for (int i = 0; i < 96; ++i) circle.push_back({std::cos(2 * kTestPi * i / 96), std::sin(2 * kTestPi * i / 96)});
+    k[2].spec.outer = loop_of(circle);
+    k[3] = {"square with a square hole", {}, 4};
+    k[3].spec.outer = loop_of({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
+    k[3].spec.holes.push_back(loop_of({{1, 1}, {1, 2}, {2, 2}, {2, 1}}));
+    for (KnownShape& s : k) s.spec.size = h;
+    return k;
 }
 
 // A similar copy: scaled about the origin, rotated by angle (radians), then shifted. The size

@@ -1,4 +1,4 @@
-// Test helper: a format v1 text through every stage up to the layout, on one arena, keeping a failure's message.
+// Test helper: a format v1 text through every stage up to the layout, or the divisions, on one arena, keeping a failure's message.
 #pragma once
 #include <memory_resource>
 #include <optional>
@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "core/failure.hpp"
+#include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
@@ -20,6 +21,7 @@ namespace cbtest {
 struct LayoutRun {
     std::pmr::monotonic_buffer_resource arena;
     crossblock::Domain domain{&arena};
+    std::optional<crossblock::Metric> metric;
     std::optional<crossblock::TriMesh> mesh;
     std::optional<crossblock::CrossField> field;
     std::optional<crossblock::Layout> layout;
@@ -29,14 +31,35 @@ struct LayoutRun {
         const Outcome read = read_into(domain, text);
         REQUIRE_MESSAGE(read.ok, read.message);
         try {
-            crossblock::Metric metric(domain);
-            mesh.emplace(crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &arena));
+            metric.emplace(domain);
+            mesh.emplace(crossblock::triangulate(domain, *metric, crossblock::TriangulateOptions{}, &arena));
             crossblock::FieldOptions fo;
             fo.w1 = domain.w1;
             fo.w2 = domain.w2;
-            field.emplace(crossblock::compute_cross_field(domain, *mesh, metric, fo, &arena));
+            field.emplace(crossblock::compute_cross_field(domain, *mesh, *metric, fo, &arena));
             layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
         } catch (const crossblock::Failure& f) {
+            error = f.message();
+        }
+    }
+};
+
+// The same, then the divisions on the layout. `stage` says where a failure came: "layout" (any
+// stage up to it) or "divisions"; empty when the divisions were made.
+struct DivisionsRun : LayoutRun {
+    std::optional<crossblock::Divisions> divisions;
+    std::string stage;
+
+    explicit DivisionsRun(const std::string& text, const crossblock::DivisionOptions& options = {})
+        : LayoutRun(text) {
+        if (!error.empty()) {
+            stage = "layout";
+            return;
+        }
+        try {
+            divisions.emplace(crossblock::compute_divisions(*layout, *metric, options, &arena));
+        } catch (const crossblock::Failure& f) {
+            stage = "divisions";
             error = f.message();
         }
     }

@@ -85,6 +85,36 @@ cb_geometry* parse_ok(cb_context* ctx, const std::string& text, const char* name
 
 std::string errmsg(cb_context* ctx) { return cb_context_errmsg(ctx); }
 
+// An example file parsed, named by its path.
+cb_geometry* parse_example(cb_context* ctx, const char* name) {
+    std::string path = example_path(name);
+    return parse_ok(ctx, read_text(path), path.c_str());
+}
+
+// Options of this version that ask for the stages until the given one.
+cb_options options_until(int32_t until) {
+    cb_options o;
+    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
+    o.until = until;
+    return o;
+}
+
+// A text the result writes (cb_result_report, _svg, _msh or _vtk).
+std::string text_of(cb_status (*write)(cb_result*, const char**, size_t*), cb_result* r) {
+    const char* text = nullptr;
+    size_t length = 0;
+    REQUIRE(write(r, &text, &length) == CB_OK);
+    REQUIRE(text != nullptr);
+    return std::string(text, length);
+}
+
+// The stage a result completed.
+int32_t stage_of(const cb_result* r) {
+    int32_t stage = -1;
+    CHECK(cb_result_stage(r, &stage) == CB_OK);
+    return stage;
+}
+
 // ------------------------------------------------------------------------------------------
 // Everything a validated geometry shows through its views, to compare geometries bit for bit.
 struct View {
@@ -167,6 +197,7 @@ public:
         return it == values_.end() ? std::string("<missing>") : it->second;
     }
     const std::map<std::string, std::string>& values() const { return values_; }
+    const std::string& text() const { return s_; }
 
 private:
     static constexpr int kMaxDepth = 64;
@@ -305,9 +336,7 @@ private:
 
 // The report of a decomposition until the geometry stage, as text.
 std::string report_of(cb_context* ctx, cb_geometry* g) {
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_GEOMETRY;
+    cb_options o = options_until(CB_STAGE_GEOMETRY);
     cb_result* r = nullptr;
     REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
     const char* json = nullptr;
@@ -326,6 +355,27 @@ std::map<std::string, std::string> untimed(const std::string& report) {
     for (const auto& kv : j.values())
         if (!starts_with(kv.first, "timings_ms")) out.insert(kv);
     return out;
+}
+
+// The result's report, parsed: a report that is not JSON fails the test.
+Json report_json(cb_result* r) {
+    Json j(text_of(cb_result_report, r));
+    REQUIRE_MESSAGE(j.parse(), j.text());
+    return j;
+}
+
+// Before a stage the report has neither its key nor its timing.
+void check_report_lacks(cb_result* r, const std::string& stage) {
+    Json j = report_json(r);
+    CHECK_FALSE(j.has(stage + "{}"));
+    CHECK_FALSE(j.has("timings_ms." + stage));
+}
+
+// What every SVG starts and ends with, and the title of its stage.
+void check_svg_frame(const std::string& svg, const std::string& title) {
+    CHECK(starts_with(svg, "<svg"));
+    CHECK(contains(svg, title));
+    CHECK(contains(svg, "</svg>\n"));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -404,9 +454,7 @@ TEST_CASE("capi: NULL handles and pointers are CB_ERR_USAGE, never a crash") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
     cb_result* r = nullptr;
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_GEOMETRY;
+    cb_options o = options_until(CB_STAGE_GEOMETRY);
     REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
     const double xy[] = {0, 0, 1, 0, 0, 1};
     const char* text = "x";
@@ -954,15 +1002,11 @@ TEST_CASE("capi: decompose until geometry gives a geometry-stage result and a we
         CAPTURE(std::string(name));
         std::string path = example_path(name);
         cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_GEOMETRY;
+        cb_options o = options_until(CB_STAGE_GEOMETRY);
         cb_result* r = nullptr;
         REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
         REQUIRE(r != nullptr);
-        int32_t stage = -1;
-        CHECK(cb_result_stage(r, &stage) == CB_OK);
-        CHECK(stage == CB_STAGE_GEOMETRY);
+        CHECK(stage_of(r) == CB_STAGE_GEOMETRY);
         const cb_geometry* back = nullptr;
         CHECK(cb_result_geometry(r, &back) == CB_OK);
         CHECK(back == g);
@@ -1029,17 +1073,12 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     Context ctx;
     const char* name = "we\"ird\\na\tme\x01.cbg";
     cb_geometry* g = parse_ok(ctx, kSquare, name);
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_GEOMETRY;
+    cb_options o = options_until(CB_STAGE_GEOMETRY);
     o.size = 0.125;
     o.w1 = 7;
     cb_result* r = nullptr;
     REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    const char* json = nullptr;
-    REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-    Json j(json);
-    REQUIRE_MESSAGE(j.parse(), json);
+    Json j = report_json(r);
     CHECK(j.get("input") == name);
     CHECK(j.get("geometry.target_size") == "0.125");
     CHECK(j.get("geometry.w1") == "7");
@@ -1077,14 +1116,10 @@ TEST_CASE("capi: the mesh stage is CB_ERR_NOT_IMPLEMENTED before any work, with 
 TEST_CASE("capi: until triangulate gives the triangulation, its views, report and files") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, "crossblock 1\nsize 0.1\nrect 0 0 2 1\ncircle 1 0.5 0.2\n");
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_TRIANGULATE;
+    cb_options o = options_until(CB_STAGE_TRIANGULATE);
     cb_result* r = nullptr;
     REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    int32_t stage = -1;
-    CHECK(cb_result_stage(r, &stage) == CB_OK);
-    CHECK(stage == CB_STAGE_TRIANGULATE);
+    CHECK(stage_of(r) == CB_STAGE_TRIANGULATE);
 
     const double* xy = nullptr;
     const int32_t* tri = nullptr;
@@ -1162,9 +1197,7 @@ struct Progress {
 TEST_CASE("capi: the progress callback is called, and can cancel") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, read_text(example_path("naca0012.cbg")));
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_GEOMETRY;
+    cb_options o = options_until(CB_STAGE_GEOMETRY);
     Progress p;
     o.progress = &Progress::report;
     o.progress_user = &p;
@@ -1347,9 +1380,7 @@ TEST_CASE("capi: a smooth built hole gets one pi corner; defaults of a built geo
     // A geometry of one context cannot be decomposed in another.
     Context other;
     cb_result* r = nullptr;
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_GEOMETRY;
+    cb_options o = options_until(CB_STAGE_GEOMETRY);
     CHECK(cb_decompose(other, g, &o, &r) == CB_ERR_USAGE);
     CHECK(contains(errmsg(other), "another context"));
 }
@@ -1398,9 +1429,7 @@ TEST_CASE("capi: errors of a built geometry name loops, features and vertices by
         CHECK(column == 0);
         CHECK(offset == -1);
         // decompose reports the same error, and gives no result.
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_GEOMETRY;
+        cb_options o = options_until(CB_STAGE_GEOMETRY);
         cb_result* r = reinterpret_cast<cb_result*>(&o);
         CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_GEOMETRY);
         CHECK(r == nullptr);
@@ -1615,11 +1644,8 @@ const double kPi = 3.14159265358979323846;
 
 // A result until the given stage from an example file.
 cb_result* decompose_example(cb_context* ctx, const char* name, int32_t until, int32_t smooth = -1) {
-    std::string path = example_path(name);
-    cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = until;
+    cb_geometry* g = parse_example(ctx, name);
+    cb_options o = options_until(until);
     if (smooth >= 0) o.smooth_iterations = smooth;
     cb_result* r = nullptr;
     cb_status s = cb_decompose(ctx, g, &o, &r);
@@ -1712,12 +1738,7 @@ TEST_CASE("capi: field accessors before the field stage are CB_ERR_USAGE and lea
         CHECK((ns == -5 && nc == -5 && chi == -5 && k == -5 && t == -5 && v == -5 && n == -5 && nv == -5));
         CHECK((x == -5 && y == -5 && z == -5 && angle == -5 && theta == &x && frames == &x));
         // And the report has no field key, the timings no field.
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE(j.parse());
-        CHECK_FALSE(j.has("field{}"));
-        CHECK_FALSE(j.has("timings_ms.field"));
+        check_report_lacks(r, "field");
     }
     int32_t i32 = 0;
     double d = 0;
@@ -1783,9 +1804,7 @@ TEST_CASE("capi: the examples' fields: singularities, corners, Euler characteris
     for (const Expected& e : cases) {
         CAPTURE(std::string(e.name));
         cb_result* r = decompose_example(ctx, e.name, CB_STAGE_FIELD);
-        int32_t stage = -1;
-        CHECK(cb_result_stage(r, &stage) == CB_OK);
-        CHECK(stage == CB_STAGE_FIELD);
+        CHECK(stage_of(r) == CB_STAGE_FIELD);
         FieldView f = field_view(r);
         CHECK(f.chi == e.chi);
         CHECK(f.poincare_hopf_defect() == 0);
@@ -1864,18 +1883,15 @@ TEST_CASE("capi: the report's field agrees with the accessors") {
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_FIELD);
         FieldView f = field_view(r);
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE_MESSAGE(j.parse(), json);
+        Json j = report_json(r);
         for (const char* key : {"field{}", "field.singularities[]", "field.euler_characteristic",
                                 "field.corners[]", "field.poincare_hopf_ok", "field.negative",
                                 "field.positive", "field.cancelled_pairs", "field.smooth_iterations",
                                 "field.smooth_updates", "timings_ms.field", "timings_ms.triangulate",
                                 "triangulation{}"})
-            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+            CHECK_MESSAGE(j.has(key), key << " missing in " << j.text());
         for (const char* key : {"layout{}", "divisions{}", "mesh{}", "timings_ms.layout"})
-            CHECK_MESSAGE(!j.has(key), key << " present in " << json);
+            CHECK_MESSAGE(!j.has(key), key << " present in " << j.text());
         CHECK(j.get("status") == "ok");
         CHECK(j.get("field.poincare_hopf_ok") == "true");
         CHECK(j.get("field.euler_characteristic") == std::to_string(f.chi));
@@ -1911,10 +1927,7 @@ TEST_CASE("capi: the report's field agrees with the accessors") {
 TEST_CASE("capi: smooth_iterations reaches the field stage") {
     Context ctx;
     cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD, 0);
-    const char* json = nullptr;
-    REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-    Json j(json);
-    REQUIRE(j.parse());
+    Json j = report_json(r);
     CHECK(j.get("field.smooth_iterations") == "0");
     CHECK(j.get("field.smooth_updates") == "0");
     CHECK(j.get("field.poincare_hopf_ok") == "true");
@@ -1941,12 +1954,8 @@ TEST_CASE("capi: the field is deterministic, in one context or two") {
 TEST_CASE("capi: VTK at the field stage carries the crosses, distance and singularity index; MSH the triangles") {
     Context ctx;
     cb_result* tri_only = decompose_example(ctx, "disk.cbg", CB_STAGE_TRIANGULATE);
-    const char* text = nullptr;
-    size_t length = 0;
-    REQUIRE(cb_result_msh(tri_only, &text, &length) == CB_OK);
-    std::string msh_triangulate(text, length);
-    REQUIRE(cb_result_vtk(tri_only, &text, &length) == CB_OK);
-    std::string vtk_triangulate(text, length);
+    std::string msh_triangulate = text_of(cb_result_msh, tri_only);
+    std::string vtk_triangulate = text_of(cb_result_vtk, tri_only);
     CHECK_FALSE(contains(vtk_triangulate, "POINT_DATA"));
     CHECK_FALSE(contains(vtk_triangulate, "singularity_index"));
 
@@ -1954,10 +1963,8 @@ TEST_CASE("capi: VTK at the field stage carries the crosses, distance and singul
     FieldView f = field_view(r);
     int32_t nv = 0, nt = 0;
     REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, &nt) == CB_OK);
-    REQUIRE(cb_result_msh(r, &text, &length) == CB_OK);
-    CHECK(std::string(text, length) == msh_triangulate);
-    REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
-    std::string vtk(text, length);
+    CHECK(text_of(cb_result_msh, r) == msh_triangulate);
+    std::string vtk = text_of(cb_result_vtk, r);
     CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\n"));
     CHECK(contains(vtk, "CELL_DATA " + std::to_string(nt) + "\nSCALARS min_angle_deg double 1\n"));
     CHECK(contains(vtk, "SCALARS singularity_index int 1\nLOOKUP_TABLE default\n"));
@@ -2016,21 +2023,15 @@ TEST_CASE("capi: the SVG of the field: crosses, singularities by colour, corners
     cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_FIELD);
     int32_t nv = 0;
     REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, nullptr) == CB_OK);
-    const char* text = nullptr;
-    size_t length = 0;
-    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
-    std::string svg(text, length);
-    CHECK(starts_with(svg, "<svg"));
-    CHECK(contains(svg, "crossblock cross-field"));
-    CHECK(contains(svg, "</svg>\n"));
+    std::string svg = text_of(cb_result_svg, r);
+    check_svg_frame(svg, "crossblock cross-field");
     // Two strokes a vertex, and four blue (k = -1) dots.
     CHECK(count_of(path_with_stroke(svg, "#3a3a3a"), "M") == 2 * std::size_t(nv));
     CHECK(count_of(svg, "fill=\"#1f77b4\" stroke=\"white\"") == 4);
     CHECK(count_of(svg, "fill=\"#d62728\" stroke=\"white\"") == 0);
 
     r = decompose_example(ctx, "square_hole.cbg", CB_STAGE_FIELD);
-    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
-    svg.assign(text, length);
+    svg = text_of(cb_result_svg, r);
     CHECK(count_of(svg, "fill=\"#d62728\" stroke=\"white\"") == 4);  // k = +1 red
     int32_t nc = 0;
     REQUIRE(cb_result_field_counts(r, nullptr, &nc, nullptr) == CB_OK);
@@ -2040,18 +2041,13 @@ TEST_CASE("capi: the SVG of the field: crosses, singularities by colour, corners
 TEST_CASE("capi: the SVG of a large field draws a subset of the crosses and no triangles") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, "crossblock 1\nsize 0.008\nrect 0 0 1 1\n", "fine.cbg");
-    cb_options o;
-    REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-    o.until = CB_STAGE_FIELD;
+    cb_options o = options_until(CB_STAGE_FIELD);
     cb_result* r = nullptr;
     REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
     int32_t nv = 0;
     REQUIRE(cb_result_triangles(r, nullptr, &nv, nullptr, nullptr) == CB_OK);
     REQUIRE(nv > 6000);
-    const char* text = nullptr;
-    size_t length = 0;
-    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
-    std::string svg(text, length);
+    std::string svg = text_of(cb_result_svg, r);
     std::size_t crosses = count_of(path_with_stroke(svg, "#3a3a3a"), "M") / 2;
     CHECK(crosses <= 6000);
     CHECK(crosses >= 3000);  // every k-th vertex: about half the budget at least
@@ -2069,9 +2065,7 @@ TEST_CASE("capi: the progress callback sees the field, layout and divisions stag
         CAPTURE(c.name);
         Context ctx;
         cb_geometry* g = parse_ok(ctx, read_text(example_path(c.file)));
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = c.stage;
+        cb_options o = options_until(c.stage);
         struct Log {
             int32_t stage = 0;
             int calls = 0, stage_done = 0, cancel_at = -1;
@@ -2328,6 +2322,20 @@ std::string joined(const std::vector<std::string>& lines) {
     return s;
 }
 
+// The message for an index past a layout's count: "call: index i out of range: the layout has n things".
+std::string out_of_range(const std::string& call, int32_t index, int32_t count, const std::string& things) {
+    return call + ": index " + std::to_string(index) + " out of range: the layout has " + std::to_string(count) + " " +
+           things;
+}
+
+// The layout's view; each problem layout_problems finds fails the test.
+LayoutView valid_layout(const cb_result* r) {
+    LayoutView v = layout_view(r);
+    std::vector<std::string> problems = layout_problems(r, v);
+    CHECK_MESSAGE(problems.empty(), joined(problems));
+    return v;
+}
+
 }  // namespace
 
 TEST_CASE("capi: layout accessors before the layout stage are CB_ERR_USAGE and leave the outs alone") {
@@ -2352,12 +2360,7 @@ TEST_CASE("capi: layout accessors before the layout stage are CB_ERR_USAGE and l
         CHECK((a == -5 && b == -5 && c == -5 && d == -5 && e == -5));
         CHECK((corners[0] == -5 && corners[1] == -5 && corners[2] == -5 && corners[3] == -5));
         CHECK((x == -5 && y == -5 && z == -5 && xy == &x && entries == &a));
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE(j.parse());
-        CHECK_FALSE(j.has("layout{}"));
-        CHECK_FALSE(j.has("timings_ms.layout"));
+        check_report_lacks(r, "layout");
     }
     int32_t i32 = 0, four[4];
     double dbl = 0;
@@ -2373,9 +2376,7 @@ TEST_CASE("capi: layout accessors before the layout stage are CB_ERR_USAGE and l
 TEST_CASE("capi: layout accessors: indices and sides out of range, NULL outs, the message cleared") {
     Context ctx;
     cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_LAYOUT);
-    int32_t stage = -1;
-    CHECK(cb_result_stage(r, &stage) == CB_OK);
-    CHECK(stage == CB_STAGE_LAYOUT);
+    CHECK(stage_of(r) == CB_STAGE_LAYOUT);
     int32_t nodes = 0, arcs = 0, blocks = 0;
     REQUIRE(cb_result_layout_counts(r, &nodes, &arcs, &blocks, nullptr, nullptr) == CB_OK);
     REQUIRE((nodes > 0 && arcs > 0 && blocks > 0));
@@ -2385,8 +2386,7 @@ TEST_CASE("capi: layout accessors: indices and sides out of range, NULL outs, th
         int32_t kind = 77, ref = 77;
         double x = 77;
         CHECK(cb_result_layout_node(r, bad, &kind, &x, nullptr, nullptr, &ref) == CB_ERR_USAGE);
-        CHECK(contains(errmsg(ctx), "cb_result_layout_node: index " + std::to_string(bad) +
-                                        " out of range: the layout has " + std::to_string(nodes) + " nodes"));
+        CHECK(contains(errmsg(ctx), out_of_range("cb_result_layout_node", bad, nodes, "nodes")));
         CHECK((kind == 77 && ref == 77 && x == 77));
     }
     for (int32_t bad : {-1, arcs, big, small}) {
@@ -2394,8 +2394,7 @@ TEST_CASE("capi: layout accessors: indices and sides out of range, NULL outs, th
         int32_t kind = 77, n = 77;
         const double* xy = nullptr;
         CHECK(cb_result_layout_arc(r, bad, &kind, nullptr, nullptr, nullptr, &xy, &n) == CB_ERR_USAGE);
-        CHECK(contains(errmsg(ctx), "cb_result_layout_arc: index " + std::to_string(bad) +
-                                        " out of range: the layout has " + std::to_string(arcs) + " arcs"));
+        CHECK(contains(errmsg(ctx), out_of_range("cb_result_layout_arc", bad, arcs, "arcs")));
         CHECK((kind == 77 && n == 77 && xy == nullptr));
     }
     for (int32_t bad : {-1, blocks, big, small}) {
@@ -2404,8 +2403,7 @@ TEST_CASE("capi: layout accessors: indices and sides out of range, NULL outs, th
         double area = 77;
         const int32_t* entries = nullptr;
         CHECK(cb_result_block(r, bad, corners, &area) == CB_ERR_USAGE);
-        CHECK(contains(errmsg(ctx), "cb_result_block: index " + std::to_string(bad) +
-                                        " out of range: the layout has " + std::to_string(blocks) + " blocks"));
+        CHECK(contains(errmsg(ctx), out_of_range("cb_result_block", bad, blocks, "blocks")));
         CHECK((corners[0] == 77 && corners[3] == 77 && area == 77));
         CHECK(cb_result_block_side(r, bad, 0, &entries, &n) == CB_ERR_USAGE);
         CHECK(contains(errmsg(ctx), "cb_result_block_side: index " + std::to_string(bad) + " out of range"));
@@ -2435,21 +2433,14 @@ TEST_CASE("capi: the examples' layouts: nodes, arcs and blocks agree, sides chai
     for (const char* name : kExamples) {
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
-        LayoutView v = layout_view(r);
-        std::vector<std::string> problems = layout_problems(r, v);
-        CHECK_MESSAGE(problems.empty(), joined(problems));
+        LayoutView v = valid_layout(r);
         CHECK(v.blocks >= 1);
         // Every singular point and every field corner starts separatrices: each is a node.
         CHECK(v.count_nodes(CB_NODE_CORNER) == v.field_corners);
         CHECK(v.count_nodes(CB_NODE_SINGULARITY) <= v.singularities);
         // The MSH file stays the triangles of the field stage.
-        const char* text = nullptr;
-        size_t length = 0;
-        REQUIRE(cb_result_msh(r, &text, &length) == CB_OK);
-        std::string layout_msh(text, length);
-        cb_result* field = decompose_example(ctx, name, CB_STAGE_FIELD);
-        REQUIRE(cb_result_msh(field, &text, &length) == CB_OK);
-        CHECK(layout_msh == std::string(text, length));
+        std::string layout_msh = text_of(cb_result_msh, r);
+        CHECK(layout_msh == text_of(cb_result_msh, decompose_example(ctx, name, CB_STAGE_FIELD)));
         CHECK(cb_context_reset(ctx) == CB_OK);
     }
 }
@@ -2464,15 +2455,10 @@ TEST_CASE("capi: known layouts: the square is 1 block, the L-shape 2, the disk 5
     for (const Expected& e : cases) {
         CAPTURE(std::string(e.name));
         cb_result* r = decompose_example(ctx, e.name, CB_STAGE_LAYOUT);
-        LayoutView v = layout_view(r);
+        LayoutView v = valid_layout(r);
         if (e.blocks >= 0) CHECK(v.blocks == e.blocks);
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE(j.parse());
+        Json j = report_json(r);
         CHECK(j.get("layout.blocks_valid") == "true");
-        std::vector<std::string> problems = layout_problems(r, v);
-        CHECK_MESSAGE(problems.empty(), joined(problems));
     }
     // The square: its four corners are the nodes, its four sides the arcs, one per block side.
     cb_result* r = decompose_example(ctx, "square.cbg", CB_STAGE_LAYOUT);
@@ -2492,19 +2478,16 @@ TEST_CASE("capi: the report's layout agrees with the accessors") {
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
         LayoutView v = layout_view(r);
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE_MESSAGE(j.parse(), json);
+        Json j = report_json(r);
         for (const char* key : {"layout{}", "layout.separatrices", "layout.blocks", "layout.t_junctions",
                                 "layout.spirals_cut", "layout.blocks_valid", "layout.nodes", "layout.arcs",
                                 "layout.withdrawn", "layout.narrow_snaps", "layout.merged_arcs",
                                 "layout.repair_merges", "layout.moved_corners", "layout.snaps_dropped",
                                 "layout.min_corner_angle_deg", "timings_ms.layout", "field{}",
                                 "triangulation{}"})
-            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+            CHECK_MESSAGE(j.has(key), key << " missing in " << j.text());
         for (const char* key : {"divisions{}", "mesh{}", "timings_ms.divisions"})
-            CHECK_MESSAGE(!j.has(key), key << " present in " << json);
+            CHECK_MESSAGE(!j.has(key), key << " present in " << j.text());
         CHECK(j.get("status") == "ok");
         CHECK(j.get("layout.blocks") == std::to_string(v.blocks));
         CHECK(j.get("layout.nodes") == std::to_string(v.nodes));
@@ -2533,13 +2516,8 @@ TEST_CASE("capi: the SVG of the layout: a polygon per block, arcs by kind, nodes
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
         LayoutView v = layout_view(r);
-        const char* text = nullptr;
-        size_t length = 0;
-        REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
-        std::string svg(text, length);
-        CHECK(starts_with(svg, "<svg"));
-        CHECK(contains(svg, "crossblock layout"));
-        CHECK(contains(svg, "</svg>\n"));
+        std::string svg = text_of(cb_result_svg, r);
+        check_svg_frame(svg, "crossblock layout");
         CHECK(count_of(svg, "<polygon ") == std::size_t(v.blocks));
         // Each block its own colour.
         std::set<std::string> fills;
@@ -2573,10 +2551,7 @@ TEST_CASE("capi: VTK at the layout stage: a poly-line per arc, a vertex per node
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_LAYOUT);
         LayoutView v = layout_view(r);
-        const char* text = nullptr;
-        size_t length = 0;
-        REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
-        std::string vtk(text, length);
+        std::string vtk = text_of(cb_result_vtk, r);
         CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\ncrossblock layout of "));
         std::istringstream in(vtk);
         std::string line, word;
@@ -2690,49 +2665,6 @@ TEST_CASE("capi: the layout is deterministic, in one context or two") {
     }
 }
 
-TEST_CASE("capi: random domains give a consistent layout or CB_ERR_STAGE with a message, nothing else") {
-    // The layout algorithm does not yet succeed on every domain (docs/layout.md): what the API
-    // promises is that a result is a valid layout, and a failure a stage error, never a fake.
-    constexpr int32_t kDomains = 100;
-    Context ctx;
-    cbtest::Rng rng(20240611);
-    int32_t ok = 0, stage_failed = 0;
-    std::string first_failure;
-    for (int32_t i = 0; i < kDomains; ++i) {
-        cbtest::DomainSpec spec = cbtest::random_domain(rng);
-        // Sizes within a factor of 20 of the domain, as the field's family does, to stay fast.
-        if (spec.size > 0) spec.size = std::max(spec.size, 0.05);
-        for (auto& m : spec.metric) {
-            m.h1 = std::max(m.h1, 0.04);
-            m.h2 = std::max(m.h2, 0.04);
-        }
-        std::string text = cbtest::render_cbg(spec);
-        CAPTURE(i);
-        CAPTURE(text);
-        cb_geometry* g = parse_ok(ctx, text, "random.cbg");
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_LAYOUT;
-        cb_result* r = reinterpret_cast<cb_result*>(&o);
-        cb_status s = cb_decompose(ctx, g, &o, &r);
-        if (s == CB_OK) {
-            ++ok;
-            LayoutView v = layout_view(r);
-            std::vector<std::string> problems = layout_problems(r, v);
-            CHECK_MESSAGE(problems.empty(), joined(problems));
-        } else {
-            CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
-            CHECK(r == nullptr);
-            CHECK_FALSE(errmsg(ctx).empty());
-            if (s == CB_ERR_STAGE) ++stage_failed;
-            if (first_failure.empty()) first_failure = errmsg(ctx);
-        }
-        CHECK(cb_context_reset(ctx) == CB_OK);
-    }
-    MESSAGE(kDomains << " random domains until layout: " << ok << " valid layouts, " << stage_failed
-                     << " CB_ERR_STAGE" << (first_failure.empty() ? "" : "; first: " + first_failure));
-}
-
 // ==========================================================================================
 // The divisions stage (CB_STAGE_DIVISIONS): a division number per arc (segment), read through the API.
 
@@ -2816,7 +2748,7 @@ std::vector<std::string> divisions_problems(const LayoutView& v, const Divisions
         int32_t transition = d.transition[std::size_t(b)];
         if (transition == 1) {
             ++transitions;
-            if (std::abs(s[0] - s[2]) != 1 || std::abs(s[1] - s[3]) != 1)
+            if (std::abs(s[0] - s[2]) != 1 || std::abs(s[1] - s[3]) != 1 || *std::min_element(s.begin(), s.end()) < 2)
                 bad(at + "a transition block with sides " + sides);
         } else if (transition == 0) {
             if (s[0] != s[2] || s[1] != s[3]) bad(at + "a grid block with sides " + sides);
@@ -2840,6 +2772,14 @@ std::vector<std::string> divisions_problems(const LayoutView& v, const Divisions
     if (d.status == CB_DIVISIONS_OPTIMAL && d.objective - d.bound > slack)
         bad("optimal, but a gap of " + std::to_string(d.objective - d.bound));
     return p;
+}
+
+// The divisions' view; each problem divisions_problems finds fails the test.
+DivisionsView valid_divisions(const cb_result* r, const LayoutView& v) {
+    DivisionsView d = divisions_view(r, v);
+    std::vector<std::string> problems = divisions_problems(v, d);
+    CHECK_MESSAGE(problems.empty(), joined(problems));
+    return d;
 }
 
 // The "(target, n)" label the SVG writes for an arc.
@@ -2868,12 +2808,7 @@ TEST_CASE("capi: divisions accessors before the divisions stage are CB_ERR_USAGE
         CHECK(contains(errmsg(ctx), "cb_result_block_divisions: the result has no divisions"));
         CHECK((a == -5 && b == -5 && c == -5 && x == -5 && y == -5 && nodes == -5));
         CHECK((sides[0] == -5 && sides[1] == -5 && sides[2] == -5 && sides[3] == -5));
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE(j.parse());
-        CHECK_FALSE(j.has("divisions{}"));
-        CHECK_FALSE(j.has("timings_ms.divisions"));
+        check_report_lacks(r, "divisions");
         CHECK(cb_context_reset(ctx) == CB_OK);
     }
     int32_t i32 = 0, four[4];
@@ -2887,9 +2822,7 @@ TEST_CASE("capi: divisions accessors before the divisions stage are CB_ERR_USAGE
 TEST_CASE("capi: divisions accessors: indices out of range, NULL outs, the message cleared") {
     Context ctx;
     cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_DIVISIONS);
-    int32_t stage = -1;
-    CHECK(cb_result_stage(r, &stage) == CB_OK);
-    CHECK(stage == CB_STAGE_DIVISIONS);
+    CHECK(stage_of(r) == CB_STAGE_DIVISIONS);
     int32_t arcs = 0, blocks = 0;
     REQUIRE(cb_result_layout_counts(r, nullptr, &arcs, &blocks, nullptr, nullptr) == CB_OK);
     REQUIRE((arcs > 0 && blocks > 0));
@@ -2899,16 +2832,14 @@ TEST_CASE("capi: divisions accessors: indices out of range, NULL outs, the messa
         double target = 77;
         int32_t rounded = 77, n = 77;
         CHECK(cb_result_segment_divisions(r, bad, &target, &rounded, &n) == CB_ERR_USAGE);
-        CHECK(contains(errmsg(ctx), "cb_result_segment_divisions: index " + std::to_string(bad) +
-                                        " out of range: the layout has " + std::to_string(arcs) + " arcs"));
+        CHECK(contains(errmsg(ctx), out_of_range("cb_result_segment_divisions", bad, arcs, "arcs")));
         CHECK((target == 77 && rounded == 77 && n == 77));
     }
     for (int32_t bad : {-1, blocks, big, small}) {
         CAPTURE(bad);
         int32_t sides[4] = {77, 77, 77, 77}, transition = 77;
         CHECK(cb_result_block_divisions(r, bad, sides, &transition) == CB_ERR_USAGE);
-        CHECK(contains(errmsg(ctx), "cb_result_block_divisions: index " + std::to_string(bad) +
-                                        " out of range: the layout has " + std::to_string(blocks) + " blocks"));
+        CHECK(contains(errmsg(ctx), out_of_range("cb_result_block_divisions", bad, blocks, "blocks")));
         CHECK((sides[0] == 77 && sides[3] == 77 && transition == 77));
     }
     // Every out may be NULL; a success clears the last message.
@@ -2926,13 +2857,8 @@ TEST_CASE("capi: the examples' divisions: every block a grid or a transition, n 
     for (const char* name : kExamples) {
         CAPTURE(std::string(name));
         cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
-        LayoutView v = layout_view(r);
         // The layout under the divisions is still a valid one.
-        std::vector<std::string> problems = layout_problems(r, v);
-        CHECK_MESSAGE(problems.empty(), joined(problems));
-        DivisionsView d = divisions_view(r, v);
-        problems = divisions_problems(v, d);
-        CHECK_MESSAGE(problems.empty(), joined(problems));
+        valid_divisions(r, valid_layout(r));
         CHECK(cb_context_reset(ctx) == CB_OK);
     }
 }
@@ -2952,16 +2878,12 @@ TEST_CASE("capi: a rectangle's divisions are its rounded targets, optimal, with 
         std::snprintf(text, sizeof text, "crossblock 1\nsize %.17g\nrect 0 0 %.17g %.17g\n", rect.size, rect.width,
                       rect.height);
         cb_geometry* g = parse_ok(ctx, text, "rectangle.cbg");
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_DIVISIONS;
+        cb_options o = options_until(CB_STAGE_DIVISIONS);
         cb_result* r = nullptr;
         REQUIRE_MESSAGE(cb_decompose(ctx, g, &o, &r) == CB_OK, errmsg(ctx));
         LayoutView v = layout_view(r);
         REQUIRE(v.blocks == 1);
-        DivisionsView d = divisions_view(r, v);
-        std::vector<std::string> problems = divisions_problems(v, d);
-        CHECK_MESSAGE(problems.empty(), joined(problems));
+        DivisionsView d = valid_divisions(r, v);
         CHECK(d.status == CB_DIVISIONS_OPTIMAL);
         CHECK(d.transition_blocks == 0);
         CHECK(d.zero_segments == 0);
@@ -2987,16 +2909,13 @@ TEST_CASE("capi: the report's divisions agree with the accessors") {
         cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
         LayoutView v = layout_view(r);
         DivisionsView d = divisions_view(r, v);
-        const char* json = nullptr;
-        REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
-        Json j(json);
-        REQUIRE_MESSAGE(j.parse(), json);
+        Json j = report_json(r);
         for (const char* key : {"divisions{}", "divisions.segments", "divisions.status", "divisions.objective",
                                 "divisions.max_relative_deviation", "divisions.bound", "divisions.gap",
                                 "divisions.nodes", "divisions.pivots", "divisions.components",
                                 "divisions.zero_segments", "divisions.transition_blocks[]", "timings_ms.divisions",
                                 "layout{}", "layout.blocks", "field{}", "triangulation{}", "timings_ms.layout"})
-            CHECK_MESSAGE(j.has(key), key << " missing in " << json);
+            CHECK_MESSAGE(j.has(key), key << " missing in " << j.text());
         CHECK_FALSE(j.has("mesh{}"));
         CHECK(j.get("status") == "ok");
         CHECK(j.get("divisions.segments") == std::to_string(v.arcs));
@@ -3031,13 +2950,8 @@ namespace {
 // The SVG at the divisions stage against the accessors: the layout's picture, a label per arc
 // in arc order, the arcs by kind with the collapsed ones dashed, each transition block outlined.
 void check_divisions_svg(cb_result* r, const LayoutView& v, const DivisionsView& d) {
-    const char* text = nullptr;
-    size_t length = 0;
-    REQUIRE(cb_result_svg(r, &text, &length) == CB_OK);
-    std::string svg(text, length);
-    CHECK(starts_with(svg, "<svg"));
-    CHECK(contains(svg, "<title>crossblock divisions: "));
-    CHECK(contains(svg, "</svg>\n"));
+    std::string svg = text_of(cb_result_svg, r);
+    check_svg_frame(svg, "<title>crossblock divisions: ");
     CHECK(count_of(svg, "<polygon fill=\"#") == std::size_t(v.blocks));
     // The labels, in arc order, as the paper's Fig. 22 writes them.
     CHECK(count_of(svg, "<text ") == std::size_t(v.arcs));
@@ -3088,10 +3002,7 @@ TEST_CASE("capi: VTK at the divisions stage: the layout's cells with divisions a
         cb_result* r = decompose_example(ctx, name, CB_STAGE_DIVISIONS);
         LayoutView v = layout_view(r);
         DivisionsView d = divisions_view(r, v);
-        const char* text = nullptr;
-        size_t length = 0;
-        REQUIRE(cb_result_vtk(r, &text, &length) == CB_OK);
-        std::string vtk(text, length);
+        std::string vtk = text_of(cb_result_vtk, r);
         CHECK(starts_with(vtk, "# vtk DataFile Version 3.0\ncrossblock layout of "));
         std::size_t cells = std::size_t(v.arcs + v.nodes);
         CHECK(contains(vtk, "\nCELL_TYPES " + std::to_string(cells) + "\n"));
@@ -3138,11 +3049,8 @@ TEST_CASE("capi: max_division_nodes and max_division_seconds reach the search; w
     bool long_search = false, node_limit_showed = false;
     for (const char* name : {"lshape.cbg", "square_hole.cbg", "naca0012.cbg", "feature.cbg"}) {
         CAPTURE(std::string(name));
-        std::string path = example_path(name);
-        cb_geometry* g = parse_ok(ctx, read_text(path), path.c_str());
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_DIVISIONS;
+        cb_geometry* g = parse_example(ctx, name);
+        cb_options o = options_until(CB_STAGE_DIVISIONS);
         cb_result* full = nullptr;
         REQUIRE(cb_decompose(ctx, g, &o, &full) == CB_OK);
         DivisionsView best = divisions_view(full, layout_view(full));
@@ -3165,10 +3073,7 @@ TEST_CASE("capi: max_division_nodes and max_division_seconds reach the search; w
                 CHECK(r == nullptr);
                 CHECK(contains(errmsg(ctx), "before the search limit"));
             } else {
-                LayoutView v = layout_view(r);
-                DivisionsView d = divisions_view(r, v);
-                std::vector<std::string> problems = divisions_problems(v, d);
-                CHECK_MESSAGE(problems.empty(), joined(problems));
+                DivisionsView d = valid_divisions(r, layout_view(r));
                 // Stopped early it is never better than the full search's optimum, and an
                 // optimum it proves is that one.
                 if (best.status == CB_DIVISIONS_OPTIMAL) {
@@ -3206,49 +3111,58 @@ TEST_CASE("capi: the divisions are deterministic, in one context or two") {
     }
 }
 
-TEST_CASE("capi: random domains give valid divisions or CB_ERR_STAGE with a message, nothing else") {
-    constexpr int32_t kDomains = 40;
+TEST_CASE("capi: random domains give a valid layout and divisions, or CB_ERR_STAGE with a message, nothing else") {
+    // The layout algorithm does not yet succeed on every domain (docs/layout.md): what the API
+    // promises is that a result is a valid layout with valid divisions, and a failure a stage
+    // error, never a fake.
+    constexpr int32_t kDomains = 100;
     Context ctx;
-    cbtest::Rng rng(20261215);
-    int32_t ok = 0, stage_failed = 0, transitions = 0, collapsed = 0;
+    cbtest::Rng rng(20240611);
+    int32_t ok = 0, layouts_only = 0, stage_failed = 0, transitions = 0, collapsed = 0;
     std::string first_failure;
+    // A decomposition whose result pointer must be set: a result, or NULL on failure.
+    auto decompose = [&](cb_geometry* g, int32_t until, cb_result** r) {
+        cb_options o = options_until(until);
+        *r = reinterpret_cast<cb_result*>(&o);
+        return cb_decompose(ctx, g, &o, r);
+    };
+    auto check_stage_error = [&](cb_status s, const cb_result* r) {
+        CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
+        CHECK(r == nullptr);
+        CHECK_FALSE(errmsg(ctx).empty());
+        if (first_failure.empty()) first_failure = errmsg(ctx);
+    };
     for (int32_t i = 0; i < kDomains; ++i) {
-        cbtest::DomainSpec spec = cbtest::random_domain(rng);
-        // Sizes within a factor of 20 of the domain, as the layout's family does, to stay fast.
-        if (spec.size > 0) spec.size = std::max(spec.size, 0.05);
-        for (auto& m : spec.metric) {
-            m.h1 = std::max(m.h1, 0.04);
-            m.h2 = std::max(m.h2, 0.04);
-        }
-        std::string text = cbtest::render_cbg(spec);
+        std::string text = cbtest::render_cbg(cbtest::random_pipeline_domain(rng));
         CAPTURE(i);
         CAPTURE(text);
         cb_geometry* g = parse_ok(ctx, text, "random.cbg");
-        cb_options o;
-        REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
-        o.until = CB_STAGE_DIVISIONS;
-        cb_result* r = reinterpret_cast<cb_result*>(&o);
-        cb_status s = cb_decompose(ctx, g, &o, &r);
+        cb_result* r = nullptr;
+        cb_status s = decompose(g, CB_STAGE_DIVISIONS, &r);
         if (s == CB_OK) {
             ++ok;
-            LayoutView v = layout_view(r);
-            DivisionsView d = divisions_view(r, v);
-            std::vector<std::string> problems = divisions_problems(v, d);
-            CHECK_MESSAGE(problems.empty(), joined(problems));
+            LayoutView v = valid_layout(r);
+            DivisionsView d = valid_divisions(r, v);
             transitions += d.transition_blocks > 0;
             collapsed += d.zero_segments > 0;
             // The examples collapse nothing: the pictures of these domains show what they do.
             if (d.transition_blocks > 0 || d.zero_segments > 0) check_divisions_svg(r, v, d);
         } else {
-            CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
-            CHECK(r == nullptr);
-            CHECK_FALSE(errmsg(ctx).empty());
-            if (s == CB_ERR_STAGE) ++stage_failed;
-            if (first_failure.empty()) first_failure = errmsg(ctx);
+            check_stage_error(s, r);
+            stage_failed += s == CB_ERR_STAGE;
+            // A failure of the divisions stage must not hide an invalid layout under it.
+            s = decompose(g, CB_STAGE_LAYOUT, &r);
+            if (s == CB_OK) {
+                ++layouts_only;
+                valid_layout(r);
+            } else {
+                check_stage_error(s, r);
+            }
         }
         CHECK(cb_context_reset(ctx) == CB_OK);
     }
     MESSAGE(kDomains << " random domains until divisions: " << ok << " valid (" << transitions
                      << " with transition blocks, " << collapsed << " with collapsed arcs), " << stage_failed
-                     << " CB_ERR_STAGE" << (first_failure.empty() ? "" : "; first: " + first_failure));
+                     << " CB_ERR_STAGE (" << layouts_only << " of them with a valid layout)"
+                     << (first_failure.empty() ? "" : "; first: " + first_failure));
 }

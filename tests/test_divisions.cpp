@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "divide/division_problem.hpp"
+#include "division_refs.hpp"
 #include "domains.hpp"
 
 using crossblock::division_objective;
@@ -26,48 +27,15 @@ using crossblock::solve_divisions;
 
 namespace {
 
-// --- references, written from the header's words and nothing else ---
-
-double ref_weight(double t) { return 1.0 / std::max(t, 1.0); }
-
-double ref_objective(const DivisionProblem& p, const int32_t* n) {
-    double sum = 0;
-    for (int32_t e = 0; e < p.segments(); ++e)
-        sum += std::fabs(double(n[e]) - p.target[std::size_t(e)]) * ref_weight(p.target[std::size_t(e)]);
-    return sum;
-}
-
-int64_t side_sum(const DivisionProblem& p, int32_t b, int32_t s, const int32_t* n) {
-    int64_t sum = 0;
-    for (int32_t i = p.side_start[std::size_t(4 * b + s)]; i < p.side_start[std::size_t(4 * b + s + 1)]; ++i)
-        sum += n[p.side_segments[std::size_t(i)]];
-    return sum;
-}
-
-bool ref_bounds(const DivisionProblem& p, const int32_t* n) {
-    for (int32_t e = 0; e < p.segments(); ++e)
-        if (n[e] < p.lower[std::size_t(e)] || n[e] > p.upper[std::size_t(e)]) return false;
-    return true;
-}
-
-// The m x n template of one block: opposite sides equal, and a division kept in at least one
-// direction (a collapsed block may be a line, never a point).
-bool ref_grid_block(const DivisionProblem& p, int32_t b, const int32_t* n) {
-    const int64_t s0 = side_sum(p, b, 0, n), s1 = side_sum(p, b, 1, n);
-    return s0 == side_sum(p, b, 2, n) && s1 == side_sum(p, b, 3, n) && s0 + s1 >= 1;
-}
-
-bool ref_transition_block(const DivisionProblem& p, int32_t b, const int32_t* n) {
-    return std::llabs(side_sum(p, b, 0, n) - side_sum(p, b, 2, n)) == 1 &&
-           std::llabs(side_sum(p, b, 1, n) - side_sum(p, b, 3, n)) == 1;
-}
-
-bool ref_grid(const DivisionProblem& p, const int32_t* n) {
-    if (!ref_bounds(p, n)) return false;
-    for (int32_t b = 0; b < p.blocks(); ++b)
-        if (!ref_grid_block(p, b, n)) return false;
-    return true;
-}
+// The references, written from the header's words and nothing else.
+using cbtest::ref_bounds;
+using cbtest::ref_grid;
+using cbtest::ref_grid_block;
+using cbtest::ref_objective;
+using cbtest::ref_side_sum;
+using cbtest::ref_transition_block;
+using cbtest::ref_unmet_block;
+using cbtest::ref_weight;
 
 std::string show(const std::vector<int32_t>& v) {
     std::string s = "{";
@@ -340,7 +308,7 @@ Brute brute_force(const DivisionProblem& p, bool point_rule = true, bool transit
             const int64_t d0 = diff[std::size_t(2 * c.block)], d1 = diff[std::size_t(2 * c.block + 1)];
             if (d0 == 0 && d1 == 0) {
                 if (point_rule && sum <= 0) return false;
-            } else if (transitions && std::llabs(d0) == 1 && std::llabs(d1) == 1) {
+            } else if (transitions && ref_transition_block(p, c.block, n.data())) {
                 is_transition[std::size_t(c.block)] = 1;
                 marked.push_back(c.block);
                 ++count;
@@ -859,7 +827,7 @@ TEST_CASE("divisions: zero divisions collapse a thin block to a line, never a po
         REQUIRE(sol.n.size() == std::size_t(p.segments()));
         CHECK(meets_grid_templates(p, sol.n.data()));
         CHECK(sol.transition_blocks.empty());
-        const int64_t across = side_sum(p, pw.C, 0, sol.n.data()), up = side_sum(p, pw.C, 1, sol.n.data());
+        const int64_t across = ref_side_sum(p, pw.C, 0, sol.n.data()), up = ref_side_sum(p, pw.C, 1, sol.n.data());
         CHECK(across + up >= 1);
         // The rule is what keeps it: without it the best collapses the centre to a point, and
         // costs less.
@@ -869,7 +837,7 @@ TEST_CASE("divisions: zero divisions collapse a thin block to a line, never a po
         CHECK(std::equal(sol.n.begin(), sol.n.end(), with.n.begin()));
         CHECK(std::fabs(sol.objective - with.best) <= 1e-12);
         int64_t point = 0;
-        for (int32_t s = 0; s < 4; ++s) point += side_sum(p, pw.C, s, without.n.data());
+        for (int32_t s = 0; s < 4; ++s) point += ref_side_sum(p, pw.C, s, without.n.data());
         CHECK(point == 0);
         CHECK(without.best < with.best - 1e-9);
     }
@@ -925,11 +893,8 @@ TEST_CASE("divisions: 400 random abstract problems, transitions and all, solver 
         CHECK(ref_bounds(p, sol.n.data()));
         CHECK(std::is_sorted(sol.transition_blocks.begin(), sol.transition_blocks.end()));
         // Every block meets its template: the transition one where the solver says so.
-        std::vector<uint8_t> t(std::size_t(p.blocks()), 0);
-        for (int32_t b : sol.transition_blocks) t[std::size_t(b)] = 1;
-        for (int32_t b = 0; b < p.blocks(); ++b)
-            CHECK_MESSAGE((t[std::size_t(b)] ? ref_transition_block(p, b, sol.n.data()) : ref_grid_block(p, b, sol.n.data())),
-                          "block " << b << " n " << show(sol.n) << " transitions " << show(sol.transition_blocks));
+        const int32_t unmet = ref_unmet_block(p, sol.n.data(), sol.transition_blocks);
+        CHECK_MESSAGE(unmet == -1, "block " << unmet << " n " << show(sol.n) << " transitions " << show(sol.transition_blocks));
         CHECK_MESSAGE(int32_t(sol.transition_blocks.size()) == br.count,
                       "transition blocks " << show(sol.transition_blocks) << ", the fewest possible " << show(br.transitions));
         CHECK(std::fabs(sol.objective - division_objective(p, sol.n.data())) <= 1e-12);

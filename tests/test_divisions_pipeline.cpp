@@ -5,69 +5,29 @@
 #include <cmath>
 #include <cstdint>
 #include <memory_resource>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/failure.hpp"
 #include "divide/divisions.hpp"
 #include "domains.hpp"
-#include "field/cross_field.hpp"
-#include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
 #include "layout/layout_stage.hpp"
-#include "mesh/triangulate.hpp"
-#include "read_domain.hpp"
+#include "layout_run.hpp"
 
 using crossblock::ArcKind;
-using crossblock::CrossField;
 using crossblock::Divisions;
 using crossblock::DivisionStatus;
-using crossblock::Domain;
-using crossblock::Failure;
 using crossblock::Layout;
 using crossblock::LayoutArc;
 using crossblock::LayoutBlock;
 using crossblock::Metric;
-using crossblock::TriMesh;
 using crossblock::Vec2;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// A text through every stage up to the divisions, on one arena. `error` is the failure's
-// message and `stage` where it came, empty when the divisions were made.
-struct Run {
-    std::pmr::monotonic_buffer_resource arena;
-    Domain domain{&arena};
-    std::optional<Metric> metric;
-    std::optional<TriMesh> mesh;
-    std::optional<CrossField> field;
-    std::optional<Layout> layout;
-    std::optional<Divisions> divisions;
-    std::string error, stage;
-
-    explicit Run(const std::string& text, const crossblock::DivisionOptions& options = {}) {
-        const cbtest::Outcome read = cbtest::read_into(domain, text);
-        REQUIRE_MESSAGE(read.ok, read.message);
-        metric.emplace(domain);
-        try {
-            stage = "layout";
-            mesh.emplace(crossblock::triangulate(domain, *metric, crossblock::TriangulateOptions{}, &arena));
-            crossblock::FieldOptions fo;
-            fo.w1 = domain.w1;
-            fo.w2 = domain.w2;
-            field.emplace(crossblock::compute_cross_field(domain, *mesh, *metric, fo, &arena));
-            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
-            stage = "divisions";
-            divisions.emplace(crossblock::compute_divisions(*layout, *metric, options, &arena));
-            stage.clear();
-        } catch (const Failure& f) {
-            error = f.message();
-        }
-    }
-};
+using Run = cbtest::DivisionsRun;
 
 // The metric length of an arc, written from design §6 independently of arc_target: on each
 // polyline piece, sqrt(t^T M t) with M = R diag(1/h1^2, 1/h2^2) R^T at the piece's middle.
@@ -143,9 +103,11 @@ std::string problems(const Layout& l, const Divisions& d, const Metric& metric, 
             if (!(std::fabs(t - by_length) <= 1e-9 * by_length)) note(who + ": target is not length / h");
         }
         const bool loop = l.arcs[e].kind != ArcKind::interior;
-        if (p.lower[e] != (loop ? 1 : 0)) note(who + ": lower bound " + std::to_string(p.lower[e]));
+        // Only an interior arc under half a division may collapse (divisions.hpp).
+        const int32_t lower = loop || ref >= 0.5 ? 1 : 0;
+        if (p.lower[e] != lower) note(who + ": lower bound " + std::to_string(p.lower[e]));
         if (p.upper[e] != std::max(p.lower[e], int32_t(std::min(cap, 1e9)))) note(who + ": upper bound " + std::to_string(p.upper[e]));
-        if (d.n[e] < (loop ? 1 : 0)) note(who + (loop ? ": a loop or feature arc without a division" : ": negative"));
+        if (d.n[e] < lower) note(who + (loop ? ": a loop or feature arc without a division" : lower ? ": an arc of half a division or more collapsed" : ": negative"));
         if (d.n[e] > p.upper[e]) note(who + ": above its bound");
         zeros += d.n[e] == 0;
         const double dev = std::fabs(double(d.n[e]) - t) / std::max(t, 1.0);
@@ -199,34 +161,9 @@ std::string problems(const Layout& l, const Divisions& d, const Metric& metric, 
     return out;
 }
 
-cbtest::LoopSpec loop_of(std::vector<Vec2> points) {
-    cbtest::LoopSpec l;
-    l.points = std::move(points);
-    l.corner.assign(l.points.size(), 0);
-    return l;
-}
-
-struct Known {
-    const char* name;
-    cbtest::DomainSpec spec;
-};
-
-std::vector<Known> known_shapes(double h) {
-    std::vector<Known> k(4);
-    k[0] = {"unit square", {}};
-    k[0].spec.outer = loop_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-    k[1] = {"L-shape", {}};
-    k[1].spec.outer = loop_of({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-    k[2] = {"disk", {}};
-    std::vector<Vec2> circle;
-    for (int i = 0; i < 96; ++i) circle.push_back({std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96)});
-    k[2].spec.outer = loop_of(circle);
-    k[3] = {"square with a square hole", {}};
-    k[3].spec.outer = loop_of({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
-    k[3].spec.holes.push_back(loop_of({{1, 1}, {1, 2}, {2, 2}, {2, 1}}));
-    for (Known& s : k) s.spec.size = h;
-    return k;
-}
+using cbtest::known_shapes;
+using cbtest::loop_of;
+using Known = cbtest::KnownShape;
 
 // The point halfway along an arc's polyline, by length.
 Vec2 arc_middle(const Layout& l, int32_t arc) {
@@ -347,13 +284,7 @@ TEST_CASE("divisions pipeline: 200 seeded random domains with holes and features
     for (int k = 0; k < 200; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
-        cbtest::DomainSpec s = cbtest::random_domain(local);
-        // The sizes of tests/test_layout_pipeline.cpp's family.
-        if (s.size > 0) s.size = std::max(s.size, 0.05);
-        for (auto& m : s.metric) {
-            m.h1 = std::max(m.h1, 0.04);
-            m.h2 = std::max(m.h2, 0.04);
-        }
+        cbtest::DomainSpec s = cbtest::random_pipeline_domain(local);
         Run r(cbtest::render_cbg(s));
         ++runs;
         if (!r.error.empty()) {

@@ -106,36 +106,8 @@ std::string problems(const Layout& l, double domain_area) {
     return out;
 }
 
-cbtest::LoopSpec loop_of(std::vector<Vec2> points) {
-    cbtest::LoopSpec l;
-    l.points = std::move(points);
-    l.corner.assign(l.points.size(), 0);
-    return l;
-}
-
-// The shapes the issue names, with the blocks each must give.
-struct Known {
-    const char* name;
-    cbtest::DomainSpec spec;
-    std::size_t blocks;
-};
-
-std::vector<Known> known_shapes(double h) {
-    std::vector<Known> k(4);
-    k[0] = {"unit square", {}, 1};
-    k[0].spec.outer = loop_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-    k[1] = {"L-shape", {}, 2};
-    k[1].spec.outer = loop_of({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-    k[2] = {"disk", {}, 5};
-    std::vector<Vec2> circle;
-    for (int i = 0; i < 96; ++i) circle.push_back({std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96)});
-    k[2].spec.outer = loop_of(circle);
-    k[3] = {"square with a square hole", {}, 4};
-    k[3].spec.outer = loop_of({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
-    k[3].spec.holes.push_back(loop_of({{1, 1}, {1, 2}, {2, 2}, {2, 1}}));
-    for (Known& s : k) s.spec.size = h;
-    return k;
-}
+using cbtest::known_shapes;
+using Known = cbtest::KnownShape;
 
 }  // namespace
 
@@ -181,13 +153,7 @@ TEST_CASE("layout pipeline: 500 seeded random domains with holes and features gi
     for (int k = 0; k < 500; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
-        cbtest::DomainSpec s = cbtest::random_domain(local);
-        // The sizes of tests/test_field.cpp's family: no mesh finer than the field needs.
-        if (s.size > 0) s.size = std::max(s.size, 0.05);
-        for (auto& m : s.metric) {
-            m.h1 = std::max(m.h1, 0.04);
-            m.h2 = std::max(m.h2, 0.04);
-        }
+        cbtest::DomainSpec s = cbtest::random_pipeline_domain(local);
         Run r(cbtest::render_cbg(s));
         ++runs;
         if (!r.error.empty()) {
@@ -230,12 +196,7 @@ TEST_CASE("layout pipeline: the same input gives the same layout, bit for bit") 
     cbtest::Rng rng(4242);
     for (int k = 0; k < 6; ++k) {
         cbtest::Rng local(rng.next());
-        cbtest::DomainSpec s = cbtest::random_domain(local);
-        if (s.size > 0) s.size = std::max(s.size, 0.05);
-        for (auto& m : s.metric) {
-            m.h1 = std::max(m.h1, 0.04);
-            m.h2 = std::max(m.h2, 0.04);
-        }
+        cbtest::DomainSpec s = cbtest::random_pipeline_domain(local);
         const std::string text = cbtest::render_cbg(s);
         Run a(text), b(text);
         CAPTURE(k);

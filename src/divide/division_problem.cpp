@@ -47,6 +47,8 @@ bool meets_grid_templates(const DivisionProblem& problem, const int32_t* n) {
 }
 
 bool meets_transition_template(const DivisionProblem& problem, int32_t block, const int32_t* n) {
+    for (int32_t side = 0; side < 4; ++side)
+        if (side_sum(problem, block, side, n) < 2) return false;
     return std::llabs(side_sum(problem, block, 0, n) - side_sum(problem, block, 2, n)) == 1 &&
            std::llabs(side_sum(problem, block, 1, n) - side_sum(problem, block, 3, n)) == 1;
 }

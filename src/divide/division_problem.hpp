@@ -37,6 +37,9 @@ bool meets_grid_templates(const DivisionProblem& problem, const int32_t* n);
 // dislocation. One grid line enters through one side and leaves through an adjacent one,
 // so each pair of opposite sides differs by exactly one: |side0 - side2| = |side1 - side3| = 1
 // (the four sides then have an even sum, as any quad mesh of a four-sided block needs).
+// Its mesh is six grids round the pair: the 5-valent point W joins the 3-valent V and one
+// point on each side, V one more point on each of the two longer sides. The grids' sizes
+// w1 + w3 = one shorter side and w2 + w4 = the other need every side >= 2.
 bool meets_transition_template(const DivisionProblem& problem, int32_t block, const int32_t* n);
 
 enum class DivisionStatus : uint8_t {

@@ -29,6 +29,12 @@ double arc_target(const Layout& layout, int32_t arc, const Metric& metric) {
     return sum;
 }
 
+// Below half a division an arc is thinner than the mesh can show: zero is allowed there.
+// Above it a zero would cost no more than one division of error, |0 - T| / T = 1, however
+// long the arc, and collapse blocks that are not thin at all: merging their corners would
+// move vertices by more than the target size and fold the quads round them.
+constexpr double kCollapsibleTarget = 0.5;
+
 DivisionProblem division_problem(const Layout& layout, const Metric& metric, std::pmr::memory_resource* memory) {
     DivisionProblem p(memory);
     const std::size_t n = layout.arcs.size();
@@ -38,7 +44,7 @@ DivisionProblem division_problem(const Layout& layout, const Metric& metric, std
     double total = 0;
     for (std::size_t e = 0; e < n; ++e) {
         p.target[e] = arc_target(layout, int32_t(e), metric);
-        p.lower[e] = layout.arcs[e].kind == ArcKind::interior ? 0 : 1;
+        p.lower[e] = layout.arcs[e].kind == ArcKind::interior && p.target[e] < kCollapsibleTarget ? 0 : 1;
         total += std::max(p.target[e], 1.0);
     }
     const double cap = std::min(std::ceil(total), 1e9);

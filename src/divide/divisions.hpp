@@ -35,7 +35,8 @@ struct Divisions {
 double arc_target(const Layout& layout, int32_t arc, const Metric& metric);
 
 // The problem of a layout: one unknown per arc with its target, >= 1 on loops and features,
-// >= 0 inside, and at most the sum over all arcs of max(target, 1), rounded up: the solver
+// >= 0 inside where the target is below 1/2 (a block thinner than half the target size
+// may collapse), else >= 1, and at most the sum over all arcs of max(target, 1), rounded up: the solver
 // needs every unknown boxed, and no optimum comes near that cap.
 DivisionProblem division_problem(const Layout& layout, const Metric& metric, std::pmr::memory_resource* memory);
 

@@ -144,18 +144,19 @@ Formulation::Formulation(const DivisionProblem& problem, const std::pmr::vector<
             add_row(b, RowKind::keep, sides, plus_plus, 2, m);
         }
     }
-    // Components: classes tied by a row; a transition block's parity row ties its two.
+    // Components: classes tied by a row. A transition candidate's rows (its parity row, a
+    // side row each) tie every chain on its sides, those that cancelled out of its rows too.
     UnionFind tied(classes, m);
-    std::pmr::vector<int32_t> block_class(std::size_t(p.blocks()), -1, m);
     for (const Row& r : rows)
-        for (int32_t i = r.first; i < r.first + r.count; ++i) {
+        for (int32_t i = r.first; i < r.first + r.count; ++i)
             tied.join(entries[std::size_t(r.first)].unknown, entries[std::size_t(i)].unknown);
-            if (candidate[std::size_t(r.block)] || r.kind == RowKind::keep) {
-                int32_t& c = block_class[std::size_t(r.block)];
-                if (c < 0) c = entries[std::size_t(i)].unknown;
-                tied.join(c, entries[std::size_t(i)].unknown);
-            }
-        }
+    for (int32_t b = 0; b < p.blocks(); ++b) {
+        if (!candidate[std::size_t(b)]) continue;
+        const int32_t first = p.side_start[std::size_t(4 * b)], end = p.side_start[std::size_t(4 * b + 4)];
+        for (int32_t i = first; i < end; ++i)
+            tied.join(class_of[std::size_t(p.side_segments[std::size_t(first)])],
+                      class_of[std::size_t(p.side_segments[std::size_t(i)])]);
+    }
     component_of.assign(std::size_t(classes), -1);
     std::pmr::vector<int32_t> component_of_root(std::size_t(classes), -1, m);
     for (int32_t c = 0; c < classes; ++c) {
@@ -234,36 +235,47 @@ ComponentResult ComponentSolver::solve(int32_t component, Phase phase, int64_t t
     for (std::size_t u = 0; u < classes.size(); ++u) local_[std::size_t(classes[u])] = int32_t(u);
     f_.transition_candidates(component, candidates);
     const bool with_transitions = phase != Phase::deviation;
-    // Rows: the component's, one parity row per candidate, one count row.
+    // Rows: the component's; per candidate a parity row and four side rows; a count row.
     const int32_t n_rows = int32_t(row_ids.size());
-    ip.rows = n_rows + (with_transitions ? int32_t(candidates.size()) : 0) +
-              (phase == Phase::deviation_with_transitions ? 1 : 0);
+    const int32_t n_candidates = with_transitions ? int32_t(candidates.size()) : 0;
+    const int32_t first_side_row = n_rows + n_candidates;
+    ip.rows = first_side_row + 4 * n_candidates + (phase == Phase::deviation_with_transitions ? 1 : 0);
     ip.rhs.assign(std::size_t(ip.rows), 0.0);
-    // Per class, the rows it appears in (as a list over the component's rows).
+    // The (class, row, coefficient) entries of the classes' columns, then grouped by class.
+    struct ClassEntry {
+        int32_t unknown, row, coef;
+    };
+    std::pmr::vector<ClassEntry> class_entries(memory_);
+    for (int32_t k = 0; k < n_rows; ++k) {
+        const Row& row = f_.rows[std::size_t(row_ids[std::size_t(k)])];
+        if (row.kind == RowKind::keep) ip.rhs[std::size_t(k)] = 1;
+        for (int32_t i = row.first; i < row.first + row.count; ++i)
+            class_entries.push_back({local_[std::size_t(f_.entries[std::size_t(i)].unknown)], k, f_.entries[std::size_t(i)].coef});
+    }
+    for (int32_t k = 0; k < n_candidates; ++k)
+        for (int32_t side = 0; side < 4; ++side) {
+            const int32_t s = 4 * candidates[std::size_t(k)] + side;
+            for (int32_t i = p.side_start[std::size_t(s)]; i < p.side_start[std::size_t(s + 1)]; ++i)
+                class_entries.push_back({local_[std::size_t(f_.class_of[std::size_t(p.side_segments[std::size_t(i)])])],
+                                         first_side_row + 4 * k + side, 1});
+        }
+    std::sort(class_entries.begin(), class_entries.end(), [](const ClassEntry& a, const ClassEntry& b) {
+        return a.unknown != b.unknown ? a.unknown < b.unknown : a.row < b.row;
+    });
     std::pmr::vector<int32_t> class_rows_start(classes.size() + 1, 0, memory_);
     std::pmr::vector<int32_t> class_rows(memory_);
     std::pmr::vector<double> class_coefs(memory_);
-    {
-        for (int32_t k = 0; k < n_rows; ++k) {
-            const Row& row = f_.rows[std::size_t(row_ids[std::size_t(k)])];
-            for (int32_t i = row.first; i < row.first + row.count; ++i)
-                ++class_rows_start[std::size_t(local_[std::size_t(f_.entries[std::size_t(i)].unknown)] + 1)];
+    for (std::size_t i = 0; i < class_entries.size(); ++i) {
+        const ClassEntry& e = class_entries[i];
+        if (i > 0 && class_entries[i - 1].unknown == e.unknown && class_entries[i - 1].row == e.row) {
+            class_coefs.back() += e.coef;  // a segment twice on one side
+            continue;
         }
-        for (std::size_t c = 0; c < classes.size(); ++c) class_rows_start[c + 1] += class_rows_start[c];
-        class_rows.resize(std::size_t(class_rows_start.back()));
-        class_coefs.resize(std::size_t(class_rows_start.back()));
-        std::pmr::vector<int32_t> fill(class_rows_start.begin(), class_rows_start.end() - 1, memory_);
-        for (int32_t k = 0; k < n_rows; ++k) {
-            const Row& row = f_.rows[std::size_t(row_ids[std::size_t(k)])];
-            if (row.kind == RowKind::keep) ip.rhs[std::size_t(k)] = 1;
-            for (int32_t i = row.first; i < row.first + row.count; ++i) {
-                const Entry& e = f_.entries[std::size_t(i)];
-                const int32_t at = fill[std::size_t(local_[std::size_t(e.unknown)])]++;
-                class_rows[std::size_t(at)] = k;
-                class_coefs[std::size_t(at)] = e.coef;
-            }
-        }
+        class_rows.push_back(e.row);
+        class_coefs.push_back(e.coef);
+        ++class_rows_start[std::size_t(e.unknown + 1)];
     }
+    for (std::size_t c = 0; c < classes.size(); ++c) class_rows_start[c + 1] += class_rows_start[c];
     const bool cost_deviation = phase != Phase::fewest_transitions;
     std::pmr::vector<double> points(memory_);
     for (std::size_t u = 0; u < classes.size(); ++u) {
@@ -303,7 +315,8 @@ ComponentResult ComponentSolver::solve(int32_t component, Phase phase, int64_t t
             ip.add_column(0.0, room, &k, &minus_one, 1);
         }
     // A transition candidate: side0 - side2 = p1 - m1, side1 - side3 = p2 - m2, and
-    // p1 - m1 - p2 + m2 = 2 t - 2 with t in [0, 2]: both differences 0, or both +-1.
+    // p1 - m1 - p2 + m2 = 2 t - 2 with t in [0, 2]: both differences 0, or both +-1. As a
+    // transition its sides are >= 2 (division_problem.hpp): side - 2 (p + m) - slack = 0.
     std::pmr::vector<int32_t> transition_unknowns(memory_);  // p1, m1, p2, m2 per candidate
     if (with_transitions) {
         const int32_t count_row = ip.rows - 1;
@@ -318,21 +331,27 @@ ComponentResult ComponentSolver::solve(int32_t component, Phase phase, int64_t t
             }
             for (int32_t d = 0; d < 2; ++d)
                 for (int32_t sign = 1; sign >= -1; sign -= 2) {  // p then m
-                    int32_t at[3];
-                    double value[3];
+                    int32_t at[5];
+                    double value[5];
                     int32_t n = 0;
                     if (direction_row[d] >= 0) at[n] = direction_row[d], value[n++] = -sign;
                     at[n] = parity, value[n++] = d == 0 ? sign : -sign;
+                    at[n] = first_side_row + 4 * int32_t(k) + d, value[n++] = -2;
+                    at[n] = first_side_row + 4 * int32_t(k) + d + 2, value[n++] = -2;
                     if (phase == Phase::deviation_with_transitions) at[n] = count_row, value[n++] = 1;
                     transition_unknowns.push_back(ip.unknowns());
                     ip.base.push_back(0);
                     ip.first.push_back(ip.add_column(phase == Phase::fewest_transitions ? 0.5 : 0.0, 1.0, at, value, n));
                     ip.count.push_back(1);
                 }
-            const double minus_two = -2;
+            const double minus_two = -2, minus_one = -1;
             ip.base.push_back(0);
             ip.first.push_back(ip.add_column(0.0, 2.0, &parity, &minus_two, 1));
             ip.count.push_back(1);
+            for (int32_t side = 0; side < 4; ++side) {
+                const int32_t row = first_side_row + 4 * int32_t(k) + side;
+                ip.add_column(0.0, room, &row, &minus_one, 1);
+            }
         }
         if (phase == Phase::deviation_with_transitions) {
             ip.rhs[std::size_t(count_row)] = double(2 * transitions_allowed);
@@ -416,10 +435,12 @@ DivisionSolution solve_divisions(const DivisionProblem& problem, const DivisionO
                 component_infeasible[std::size_t(k)] = 1;
                 continue;
             }
-            if (!has_rows) {  // a chain no row ties to another: its best integer directly
-                const int32_t c = classes[0];
-                class_value[std::size_t(c)] = best_lone_value(f, c);
-                bound += f.class_cost(c, class_value[std::size_t(c)]);
+            if (!has_rows) {  // chains no row ties to another: each one's best integer directly
+                for (int32_t i = 0; i < n_classes; ++i) {
+                    const int32_t c = classes[i];
+                    class_value[std::size_t(c)] = best_lone_value(f, c);
+                    bound += f.class_cost(c, class_value[std::size_t(c)]);
+                }
                 continue;
             }
             SearchLimits limits;

@@ -43,6 +43,11 @@ static const char bad_text[] =
     "  p 0 zero\n"
     "end\n";
 
+/* The example geometries, in the folder given on the command line. */
+static const char* const example_names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
+                                            "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
+static const size_t example_count = sizeof example_names / sizeof example_names[0];
+
 static int starts_with(const char* s, const char* prefix) {
     return strncmp(s, prefix, strlen(prefix)) == 0;
 }
@@ -197,10 +202,8 @@ static void test_write_round_trip(cb_context* ctx) {
 }
 
 static void test_examples(cb_context* ctx, const char* folder) {
-    static const char* const names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
-                                        "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
     size_t i;
-    for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+    for (i = 0; i < example_count; ++i) {
         char path[1024];
         cb_geometry* g = NULL;
         cb_result* r = NULL;
@@ -209,7 +212,7 @@ static void test_examples(cb_context* ctx, const char* folder) {
         const char* json = NULL;
         cb_status s;
 
-        sprintf(path, "%.900s/%s", folder, names[i]);
+        sprintf(path, "%.900s/%s", folder, example_names[i]);
         s = cb_geometry_load(ctx, path, &g);
         if (s != CB_OK) fprintf(stderr, "c_api: %s\n", cb_context_errmsg(ctx));
         CHECK(s == CB_OK);
@@ -272,6 +275,18 @@ static cb_result* decompose_file(cb_context* ctx, const char* folder, const char
         return NULL;
     }
     return r;
+}
+
+/* check(r, name) on every example decomposed until the stage, resetting ctx after each. */
+static void check_examples(cb_context* ctx, const char* folder, int32_t until,
+                           void (*check)(const cb_result* r, const char* name)) {
+    size_t i;
+    for (i = 0; i < example_count; ++i) {
+        cb_result* r = decompose_file(ctx, folder, example_names[i], until);
+        CHECK(r != NULL);
+        if (r) check(r, example_names[i]);
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
 }
 
 /* Poincare-Hopf (design section 5) from the accessors: -sum k + sum (2 - n_c) == 4 chi. */
@@ -537,8 +552,6 @@ static void check_layout(const cb_result* r, const char* name) {
 
 /* The layout accessors: usage before the stage, values, ranges, NULL outs. */
 static void test_layout(const char* folder) {
-    static const char* const names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
-                                        "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
     cb_context* ctx = NULL;
     cb_result* r;
     int32_t nodes = -7, arcs = -7, blocks = -7, seps = -7, tj = -7, kind = 99, ref = 99, from = 99, to = 99;
@@ -546,7 +559,6 @@ static void test_layout(const char* folder) {
     double x = 99, y = 99, z = 99, area = 99;
     const double* xy = NULL;
     const int32_t* side = NULL;
-    size_t i;
 
     CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
     if (!ctx) return;
@@ -576,12 +588,7 @@ static void test_layout(const char* folder) {
     CHECK(cb_result_block_side(NULL, 0, 0, &side, &n) == CB_ERR_USAGE);
 
     /* Every example: a consistent layout. */
-    for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
-        r = decompose_file(ctx, folder, names[i], CB_STAGE_LAYOUT);
-        CHECK(r != NULL);
-        if (r) check_layout(r, names[i]);
-        CHECK(cb_context_reset(ctx) == CB_OK);
-    }
+    check_examples(ctx, folder, CB_STAGE_LAYOUT, check_layout);
 
     /* The square is one block; ranges and NULL outs on it. */
     r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_LAYOUT);
@@ -672,7 +679,7 @@ static void check_divisions(const cb_result* r, const char* name) {
         d13 = sides[1] > sides[3] ? sides[1] - sides[3] : sides[3] - sides[1];
         if (transition == 1) {
             ++flagged;
-            bad_templates += d02 != 1 || d13 != 1;
+            bad_templates += d02 != 1 || d13 != 1 || sides[0] < 2 || sides[1] < 2 || sides[2] < 2 || sides[3] < 2;
         } else {
             bad_templates += transition != 0 || d02 != 0 || d13 != 0;
         }
@@ -690,15 +697,12 @@ static void check_divisions(const cb_result* r, const char* name) {
 
 /* The divisions accessors: usage before the stage, values, ranges, NULL outs. */
 static void test_divisions(const char* folder) {
-    static const char* const names[] = {"square.cbg", "disk.cbg", "lshape.cbg",
-                                        "square_hole.cbg", "naca0012.cbg", "feature.cbg"};
     cb_context* ctx = NULL;
     cb_result* r;
     int32_t status = 99, transitions = 99, zeros = 99, rounded = 99, n = 99, transition = 99;
     int32_t sides[4] = {99, 99, 99, 99}, arcs = 0, blocks = 0;
     double objective = 99, bound = 99, target = 99;
     int64_t nodes = 99;
-    size_t i;
 
     CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
     if (!ctx) return;
@@ -723,12 +727,7 @@ static void test_divisions(const char* folder) {
     CHECK(cb_result_block_divisions(NULL, 0, sides, &transition) == CB_ERR_USAGE);
 
     /* Every example: valid divisions. */
-    for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
-        r = decompose_file(ctx, folder, names[i], CB_STAGE_DIVISIONS);
-        CHECK(r != NULL);
-        if (r) check_divisions(r, names[i]);
-        CHECK(cb_context_reset(ctx) == CB_OK);
-    }
+    check_examples(ctx, folder, CB_STAGE_DIVISIONS, check_divisions);
 
     /* Ranges and NULL outs on the disk. */
     r = decompose_file(ctx, folder, "disk.cbg", CB_STAGE_DIVISIONS);

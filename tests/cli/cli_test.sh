@@ -163,26 +163,53 @@ check "--w2 in the report" has "$OUT" '"w2": 4'
 
 # --- the field stage: exit 0, every file, the report's field keys ------------------------
 
+# What the field, layout and divisions stages share. stage_files STAGE NAME TITLE KEY...: runs
+# example NAME until STAGE with every file written into $dir ($TMP/STAGE_NAME); the SVG has the
+# TITLE and is closed, the report is JSON with status ok and has every KEY (a pattern).
+stage_files() {
+    stage=$1
+    name=$2
+    title=$3
+    shift 3
+    dir=$TMP/${stage}_$name
+    run 0 "$name --until $stage" --until "$stage" --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
+        "$EXAMPLES/$name.cbg"
+    check "$name $stage: SVG of the $stage" has "$dir/$name.svg" "$title"
+    check "$name $stage: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name $stage: report is JSON" json_ok "$dir/$name.json"
+    check "$name $stage: report status ok" has "$dir/$name.json" '"status": "ok"'
+    for key in "$@"; do
+        check "$name $stage: report has $key" has "$dir/$name.json" "$key"
+    done
+}
+
+# report_on_stdout STAGE KEY: --report - after STAGE prints JSON with KEY on stdout, and only it.
+report_on_stdout() {
+    run 0 "--until $1 --report -" --until "$1" --quiet --report - "$EXAMPLES/naca0012.cbg"
+    check "--until $1 --report -: JSON on stdout" json_ok "$OUT"
+    check "--until $1 --report -: the $1 keys" has "$OUT" "$2"
+    check "--until $1 --report -: nothing on stderr" test ! -s "$ERR"
+}
+
+# plot3d_refused STAGE: --plot3d needs the mesh; at STAGE the CLI says so and writes nothing.
+plot3d_refused() {
+    run 1 "--until $1 --plot3d" --until "$1" --plot3d -o "$TMP/plot3d_$1" "$EXAMPLES/square.cbg"
+    check "--plot3d at the $1 stage is explained" has "$ERR" "it needs --until mesh"
+    check "--plot3d refused at the $1 stage: nothing written" empty_dir "$TMP/plot3d_$1"
+}
+
 # The number of singularities with index k in a one-line report.
 count_k() { grep -o "\"k\": $2," "$1" | wc -l | tr -d ' '; }
 
 for name in square disk lshape square_hole naca0012 feature; do
-    dir=$TMP/field_$name
-    run 0 "$name --until field" --until field --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
-        "$EXAMPLES/$name.cbg"
-    check "$name field: SVG of the field" has "$dir/$name.svg" "crossblock cross-field"
-    check "$name field: SVG is closed" has "$dir/$name.svg" "</svg>"
+    stage_files field "$name" "crossblock cross-field" \
+        '"field": {"singularities": \[' '"euler_characteristic": ' '"corners": \[' \
+        '"negative": ' '"positive": ' '"cancelled_pairs": ' '"smooth_iterations": ' \
+        '"smooth_updates": ' '"triangulation": {' '"field": [0-9]'
     check "$name field: msh written" has "$dir/$name.msh" '$MeshFormat'
     check "$name field: vtk has the crosses" has "$dir/$name.vtk" "VECTORS cross double"
     check "$name field: vtk has the distance" has "$dir/$name.vtk" "SCALARS distance double 1"
     check "$name field: vtk has the singularity index" has "$dir/$name.vtk" "SCALARS singularity_index int 1"
-    check "$name field: report is JSON" json_ok "$dir/$name.json"
-    check "$name field: report status ok" has "$dir/$name.json" '"status": "ok"'
-    for key in '"field": {"singularities": \[' '"euler_characteristic": ' '"corners": \[' \
-        '"negative": ' '"positive": ' '"cancelled_pairs": ' '"smooth_iterations": ' \
-        '"smooth_updates": ' '"triangulation": {' '"field": [0-9]'; do
-        check "$name field: report has $key" has "$dir/$name.json" "$key"
-    done
     check "$name field: Poincare-Hopf holds" has "$dir/$name.json" '"poincare_hopf_ok": true'
     check "$name field: no layout key" lacks "$dir/$name.json" '"layout"'
 done
@@ -208,24 +235,16 @@ occurrences() { grep -o -- "$2" "$1" | wc -l | tr -d ' '; }
 json_int() { grep -o "\"$2\": [0-9-][0-9]*" "$1" | head -n 1 | sed 's/.*: //'; }
 
 for name in square disk lshape square_hole naca0012 feature; do
-    dir=$TMP/layout_$name
-    run 0 "$name --until layout" --until layout --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
-        "$EXAMPLES/$name.cbg"
-    check "$name layout: SVG of the layout" has "$dir/$name.svg" "crossblock layout"
-    check "$name layout: SVG is closed" has "$dir/$name.svg" "</svg>"
+    stage_files layout "$name" "crossblock layout" \
+        '"layout": {"separatrices": ' '"blocks": ' '"t_junctions": ' '"spirals_cut": ' \
+        '"blocks_valid": true' '"nodes": ' '"arcs": ' '"withdrawn": ' '"narrow_snaps": ' \
+        '"merged_arcs": ' '"min_corner_angle_deg": ' '"layout": [0-9]' '"field": {' '"triangulation": {'
     check "$name layout: msh has the triangles" has "$dir/$name.msh" '$Elements'
     check "$name layout: vtk is the layout" has "$dir/$name.vtk" "crossblock layout of "
     check "$name layout: vtk has arc kinds" has "$dir/$name.vtk" "SCALARS arc_kind int 1"
     check "$name layout: vtk has arc refs" has "$dir/$name.vtk" "SCALARS arc_ref int 1"
     check "$name layout: vtk has node kinds" has "$dir/$name.vtk" "SCALARS node_kind int 1"
     check "$name layout: vtk has no field data" lacks "$dir/$name.vtk" "VECTORS cross"
-    check "$name layout: report is JSON" json_ok "$dir/$name.json"
-    check "$name layout: report status ok" has "$dir/$name.json" '"status": "ok"'
-    for key in '"layout": {"separatrices": ' '"blocks": ' '"t_junctions": ' '"spirals_cut": ' \
-        '"blocks_valid": true' '"nodes": ' '"arcs": ' '"withdrawn": ' '"narrow_snaps": ' \
-        '"merged_arcs": ' '"min_corner_angle_deg": ' '"layout": [0-9]' '"field": {' '"triangulation": {'; do
-        check "$name layout: report has $key" has "$dir/$name.json" "$key"
-    done
     check "$name layout: no divisions key" lacks "$dir/$name.json" '"divisions"'
     blocks=$(json_int "$dir/$name.json" blocks)
     check "$name layout: one filled polygon per block ($blocks)" same_text "$(occurrences "$dir/$name.svg" '<polygon fill="#')" "$blocks"
@@ -241,34 +260,21 @@ done
 check "square layout: 1 block" same_text "$(json_int "$TMP/layout_square/square.json" blocks)" 1
 check "lshape layout: 2 blocks" same_text "$(json_int "$TMP/layout_lshape/lshape.json" blocks)" 2
 check "disk layout: 5 blocks" same_text "$(json_int "$TMP/layout_disk/disk.json" blocks)" 5
-run 0 "--until layout --report -" --until layout --quiet --report - "$EXAMPLES/naca0012.cbg"
-check "--until layout --report -: JSON on stdout" json_ok "$OUT"
-check "--until layout --report -: the layout's keys" has "$OUT" '"layout": {"separatrices": '
-check "--until layout --report -: nothing on stderr" test ! -s "$ERR"
-run 1 "--until layout --plot3d" --until layout --plot3d -o "$TMP/plot3d_layout" "$EXAMPLES/square.cbg"
-check "--plot3d at the layout stage is explained" has "$ERR" "it needs --until mesh"
-check "--plot3d refused: nothing written" empty_dir "$TMP/plot3d_layout"
+report_on_stdout layout '"layout": {"separatrices": '
+plot3d_refused layout
 
 # --- the divisions stage: exit 0, every file, the report's divisions keys --------------------
 
 for name in square disk lshape square_hole naca0012 feature; do
-    dir=$TMP/divisions_$name
-    run 0 "$name --until divisions" --until divisions --svg --msh --vtk --report "$dir/$name.json" -o "$dir" \
-        "$EXAMPLES/$name.cbg"
-    check "$name divisions: SVG of the divisions" has "$dir/$name.svg" "crossblock divisions"
-    check "$name divisions: SVG is closed" has "$dir/$name.svg" "</svg>"
+    stage_files divisions "$name" "crossblock divisions" \
+        '"divisions": {"segments": [0-9]*, "status": "\(optimal\|feasible\)"' '"objective": ' \
+        '"max_relative_deviation": ' '"bound": ' '"gap": ' '"nodes": ' '"pivots": ' '"components": ' \
+        '"zero_segments": ' '"transition_blocks": \[' '"divisions": [0-9]' '"layout": {"separatrices": '
     check "$name divisions: msh has the triangles" has "$dir/$name.msh" '$Elements'
     check "$name divisions: vtk is the layout" has "$dir/$name.vtk" "crossblock layout of "
     check "$name divisions: vtk has the arc kinds" has "$dir/$name.vtk" "SCALARS arc_kind int 1"
     check "$name divisions: vtk has the divisions" has "$dir/$name.vtk" "SCALARS divisions int 1"
     check "$name divisions: vtk has the targets" has "$dir/$name.vtk" "SCALARS target double 1"
-    check "$name divisions: report is JSON" json_ok "$dir/$name.json"
-    check "$name divisions: report status ok" has "$dir/$name.json" '"status": "ok"'
-    for key in '"divisions": {"segments": [0-9]*, "status": "\(optimal\|feasible\)"' '"objective": ' \
-        '"max_relative_deviation": ' '"bound": ' '"gap": ' '"nodes": ' '"pivots": ' '"components": ' \
-        '"zero_segments": ' '"transition_blocks": \[' '"divisions": [0-9]' '"layout": {"separatrices": '; do
-        check "$name divisions: report has $key" has "$dir/$name.json" "$key"
-    done
     check "$name divisions: no mesh key" lacks "$dir/$name.json" '"mesh"'
     # A segment per arc; a label per arc in the picture, and a divisions value per VTK cell.
     arcs=$(json_int "$dir/$name.json" arcs)
@@ -279,13 +285,8 @@ for name in square disk lshape square_hole naca0012 feature; do
         "$(sed -n '/^SCALARS divisions int 1$/,/^SCALARS target/p' "$dir/$name.vtk" | grep -c '^-\{0,1\}[0-9][0-9]*$')" \
         "$((arcs + nodes))"
 done
-run 0 "--until divisions --report -" --until divisions --quiet --report - "$EXAMPLES/naca0012.cbg"
-check "--until divisions --report -: JSON on stdout" json_ok "$OUT"
-check "--until divisions --report -: the divisions' keys" has "$OUT" '"divisions": {"segments": '
-check "--until divisions --report -: nothing on stderr" test ! -s "$ERR"
-run 1 "--until divisions --plot3d" --until divisions --plot3d -o "$TMP/plot3d_divisions" "$EXAMPLES/square.cbg"
-check "--plot3d at the divisions stage is explained" has "$ERR" "it needs --until mesh"
-check "--plot3d refused: nothing written" empty_dir "$TMP/plot3d_divisions"
+report_on_stdout divisions '"divisions": {"segments": '
+plot3d_refused divisions
 run 0 "--help names the stage to stop at" --help
 check "--help says mesh is not implemented" has "$OUT" "not implemented yet: stop at divisions"
 

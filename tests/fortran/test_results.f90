@@ -359,14 +359,7 @@ contains
     integer :: ns, nc, chi, i, k, tri, v, n_c, sum_k, sum_corners, bad, n_minus, n_plus, n_one
     real(c_double) :: x, y, z, angle, cx, cy
     character(len=:), allocatable :: json
-    call cbf_context_create(heap)
-    call cbf_geometry_load(heap, dir // "/" // name, g)
-    call cbf_decompose(heap, g, r, until=CB_STAGE_FIELD, ierr=ierr)
-    call check_status(ierr, CB_OK, name // ": decompose until field")
-    if (ierr /= CB_OK) then
-      call cbf_context_destroy(heap)
-      return
-    end if
+    if (.not. decomposed(heap, name, CB_STAGE_FIELD, g, r, name // ": decompose until field")) return
     call check(cbf_result_stage(r) == CB_STAGE_FIELD, name // ": the stage completed is field")
     call cbf_result_triangles(r, xy, t)
     call cbf_result_field_counts(r, ns, nc, chi, ierr)
@@ -448,14 +441,7 @@ contains
     logical, allocatable :: reversed(:)
     integer :: nodes, kind, ref, from, to, corners(4)
     real(c_double) :: x, area
-    call cbf_context_create(heap)
-    call cbf_geometry_load(heap, dir // "/square.cbg", g)
-    call cbf_decompose(heap, g, r, until=CB_STAGE_FIELD, ierr=ierr)
-    call check_status(ierr, CB_OK, "decompose the square until field")
-    if (ierr /= CB_OK) then
-      call cbf_context_destroy(heap)
-      return
-    end if
+    if (.not. decomposed(heap, "square.cbg", CB_STAGE_FIELD, g, r, "decompose the square until field")) return
     nodes = 7
     call cbf_result_layout_counts(r, nodes=nodes, ierr=ierr)
     call check_status(ierr, CB_ERR_USAGE, "no layout counts at the field stage")
@@ -496,14 +482,7 @@ contains
     type(c_ptr) :: raw_side, raw_xy
     integer(c_int32_t), pointer :: entries(:)
     character(len=:), allocatable :: json
-    call cbf_context_create(heap)
-    call cbf_geometry_load(heap, dir // "/" // name, g)
-    call cbf_decompose(heap, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
-    call check_status(ierr, CB_OK, name // ": decompose until layout")
-    if (ierr /= CB_OK) then
-      call cbf_context_destroy(heap)
-      return
-    end if
+    if (.not. decomposed(heap, name, CB_STAGE_LAYOUT, g, r, name // ": decompose until layout")) return
     call check(cbf_result_stage(r) == CB_STAGE_LAYOUT, name // ": the stage completed is layout")
     call cbf_result_layout_counts(r, nodes, narcs, blocks, separatrices, t_junctions, ierr)
     call check_status(ierr, CB_OK, name // ": layout counts")
@@ -651,14 +630,7 @@ contains
     integer :: status, rounded, n, n_sides(4)
     real(c_double) :: target
     logical :: transition
-    call cbf_context_create(heap)
-    call cbf_geometry_load(heap, dir // "/square.cbg", g)
-    call cbf_decompose(heap, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
-    call check_status(ierr, CB_OK, "decompose the square until layout")
-    if (ierr /= CB_OK) then
-      call cbf_context_destroy(heap)
-      return
-    end if
+    if (.not. decomposed(heap, "square.cbg", CB_STAGE_LAYOUT, g, r, "decompose the square until layout")) return
     status = 7
     call cbf_result_divisions_summary(r, status=status, ierr=ierr)
     call check_status(ierr, CB_ERR_USAGE, "no divisions summary at the layout stage")
@@ -690,14 +662,7 @@ contains
     integer(c_int64_t) :: nodes, raw_nodes
     real(c_double) :: objective, bound, target, deviations, raw_objective, raw_bound, raw_target
     logical :: transition
-    call cbf_context_create(heap)
-    call cbf_geometry_load(heap, dir // "/" // name, g)
-    call cbf_decompose(heap, g, r, until=CB_STAGE_DIVISIONS, ierr=ierr)
-    call check_status(ierr, CB_OK, name // ": decompose until divisions")
-    if (ierr /= CB_OK) then
-      call cbf_context_destroy(heap)
-      return
-    end if
+    if (.not. decomposed(heap, name, CB_STAGE_DIVISIONS, g, r, name // ": decompose until divisions")) return
     call check(cbf_result_stage(r) == CB_STAGE_DIVISIONS, name // ": the stage completed is divisions")
     call cbf_result_layout_counts(r, arcs=narcs, blocks=blocks)
     call cbf_result_divisions_summary(r, status, objective, bound, nodes, transitions, zeros, ierr)
@@ -741,7 +706,8 @@ contains
       end do
       if (transition) then
         flagged = flagged + 1
-        if (abs(n_sides(1) - n_sides(3)) /= 1 .or. abs(n_sides(2) - n_sides(4)) /= 1) bad_templates = bad_templates + 1
+        if (abs(n_sides(1) - n_sides(3)) /= 1 .or. abs(n_sides(2) - n_sides(4)) /= 1 .or. minval(n_sides) < 2) &
+          bad_templates = bad_templates + 1
       else
         if (n_sides(1) /= n_sides(3) .or. n_sides(2) /= n_sides(4)) bad_templates = bad_templates + 1
       end if
@@ -778,6 +744,22 @@ contains
                       CB_ERR_USAGE, name // ": raw segment narcs does not exist")
     call cbf_context_destroy(heap)
   end subroutine test_divisions
+
+  ! The example name decomposed until the stage, in a heap context of its own (a field needs
+  ! more than the fixed megabyte of the others); false, the context destroyed, on failure.
+  logical function decomposed(heap, name, until, g, r, what)
+    type(cbf_context), intent(out) :: heap
+    character(len=*), intent(in) :: name, what
+    integer, intent(in) :: until
+    type(cbf_geometry), intent(out) :: g
+    type(cbf_result), intent(out) :: r
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/" // name, g)
+    call cbf_decompose(heap, g, r, until=until, ierr=ierr)
+    call check_status(ierr, CB_OK, what)
+    decomposed = ierr == CB_OK
+    if (.not. decomposed) call cbf_context_destroy(heap)
+  end function decomposed
 
   ! The sum of n over the given arc numbers.
   pure function sum_of(n, arcs) result(total)
