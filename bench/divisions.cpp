@@ -1,9 +1,9 @@
 // Benchmark of the divisions stage (paper §7, issue 6): layouts of about 100, 1,000 and 5,000 segments from real runs (a box with a jittered grid of holes), their division problems solved by branch and bound; prints the solver's figures and the pipeline's times, asserts nothing.
 //
 // Build: make build/bench/divisions
-// Run:   build/bench/divisions            the default cases (below), about 40 s on 2 cores
-//        build/bench/divisions all        also round holes at ~5,000 segments: 4 more minutes
-//                                         (layout ~110 s, one solve ~65 s and compute_divisions)
+// Run:   build/bench/divisions            the default cases (below), about 10 s on 2 cores
+//        build/bench/divisions all        also round holes at ~5,000 segments: a minute or two more
+//                                         (the layout's narrow-pair snaps take most of it)
 //        build/bench/divisions round|square KX KY [H]   one box [0,KX] x [0,KY] of KX x KY holes
 //        --max-seconds S (with any of them): DivisionOptions::max_seconds, else DivisionOptions{}
 // The issue's target: optimal in under 1 s at 1,000 segments.
@@ -11,8 +11,8 @@
 // A segment is a layout arc (divide/divisions.hpp), so the counts are set by the holes, not by
 // the mesh: a round hole brings about 19 arcs (its singular points' separatrices), an axis-aligned
 // square hole about 10 (its four corners'; the field has no singular point). The layout of round
-// holes costs more than linear time in the separatrices (at 5,000 segments, about 110 s here)
-// and so does their solve (12,000 pivots, about 65 s), so the default ~5,000 case has square holes.
+// holes costs more than linear time in the separatrices (at 5,000 segments, 64 s here, against
+// 1.5 s for the solve), so the default ~5,000 case has square holes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -353,7 +353,7 @@ int main(int argc, char** argv) {
             std::printf("note: %s at %d segments is %s (gap %.3g)\n", case_name(r.c).c_str(), r.segments,
                         status_name(r.status), r.objective - r.bound);
     if (!all && argc < 4)
-        std::printf("(round holes at ~5,000 segments: `%s all`, about 4 more minutes: layout ~110 s, solve ~65 s)\n",
+        std::printf("(round holes at ~5,000 segments: `%s all`, a minute or two more, mostly the layout)\n",
                     argv[0]);
     std::printf("bench total %.1f s\n", ms_since(start) / 1000);
     return status;
