@@ -1,0 +1,41 @@
+// The mesh stage's smoothing and quality (design §7): untangling, guarded Laplacian sweeps across block interfaces, vertices sliding on loops and features, scaled Jacobians.
+#pragma once
+#include <cstdint>
+#include <memory_resource>
+
+#include "layout/layout.hpp"
+#include "quad/quad_mesh.hpp"
+
+namespace crossblock {
+
+// The scaled Jacobian of corner k of the quad (a, b, c, d), counter-clockwise: the cross of
+// its two edges over the product of their lengths; 0 for an edge of no length, so that a
+// degenerate quad counts as inverted rather than giving a NaN.
+double corner_scaled_jacobian(Vec2 previous, Vec2 at, Vec2 next);
+
+struct SmoothOptions {
+    int32_t max_sweeps = 20;
+    // A Laplacian move must keep the worst adjacent scaled Jacobian at or above this, or not
+    // lower it when it was below already: smoothing must not trade a good quad for a bad one.
+    double guard = 0.3;
+    // After the sweeps, vertices whose worst adjacent corner is below this are optimised
+    // one by one (the target is 0.3).
+    double repair_below = 0.4;
+};
+
+struct SmoothResult {
+    int32_t sweeps = 0;
+    int32_t inverted_before = 0;
+    int32_t untangled = 0;  // quads inverted before that are not now
+};
+
+// Moves the mesh's interior and on_arc vertices (fixed ones stay): first untangles any
+// inverted quad, then at most max_sweeps guarded Laplacian sweeps, then local repair.
+// on_arc vertices stay on their Layout arc's polyline.
+SmoothResult untangle_and_smooth(QuadMesh& mesh, const Layout& layout, const SmoothOptions& options,
+                                 std::pmr::memory_resource* memory);
+
+// Fills mesh.quality from the vertices as they are.
+void measure_quality(QuadMesh& mesh, std::pmr::memory_resource* memory);
+
+}  // namespace crossblock

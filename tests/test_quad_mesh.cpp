@@ -1,0 +1,584 @@
+// The mesh stage (design §1, §7, paper Fig. 21, 22): block-structured quad meshes of known shapes and seeded random domains, a hand-made transition block, a collapsed thin block; validity, conformity, coverage, irregular vertices, quality.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory_resource>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/failure.hpp"
+#include "divide/divisions.hpp"
+#include "domains.hpp"
+#include "field/cross_field.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/metric.hpp"
+#include "layout/layout_stage.hpp"
+#include "mesh/triangulate.hpp"
+#include "quad/mesh_stage.hpp"
+#include "read_domain.hpp"
+
+using crossblock::ArcKind;
+using crossblock::Divisions;
+using crossblock::Failure;
+using crossblock::Layout;
+using crossblock::LayoutArc;
+using crossblock::LayoutBlock;
+using crossblock::NodeKind;
+using crossblock::QuadMesh;
+using crossblock::Vec2;
+using crossblock::VertexKind;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A text through every stage up to the quad mesh, on one arena. `error` is the failure's
+// message and `stage` where it came, empty when the mesh was made. With `divisions_only`
+// the mesh stage is left to the test (which may change the divisions first).
+struct Run {
+    std::pmr::monotonic_buffer_resource arena;
+    crossblock::Domain domain{&arena};
+    std::optional<crossblock::Metric> metric;
+    std::optional<crossblock::TriMesh> mesh;
+    std::optional<crossblock::CrossField> field;
+    std::optional<Layout> layout;
+    std::optional<Divisions> divisions;
+    std::optional<QuadMesh> quads;
+    std::string error, stage;
+
+    explicit Run(const std::string& text, bool divisions_only = false) {
+        const cbtest::Outcome read = cbtest::read_into(domain, text);
+        REQUIRE_MESSAGE(read.ok, read.message);
+        metric.emplace(domain);
+        try {
+            stage = "layout";
+            mesh.emplace(crossblock::triangulate(domain, *metric, crossblock::TriangulateOptions{}, &arena));
+            crossblock::FieldOptions fo;
+            fo.w1 = domain.w1;
+            fo.w2 = domain.w2;
+            field.emplace(crossblock::compute_cross_field(domain, *mesh, *metric, fo, &arena));
+            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
+            stage = "divisions";
+            divisions.emplace(crossblock::compute_divisions(*layout, *metric, crossblock::DivisionOptions{}, &arena));
+            stage.clear();
+            if (!divisions_only) make_mesh();
+        } catch (const Failure& f) {
+            error = f.message();
+        }
+    }
+
+    void make_mesh() {
+        stage = "mesh";
+        quads.emplace(crossblock::compute_quad_mesh(domain, *layout, *divisions, *metric, crossblock::MeshOptions{}, &arena));
+        stage.clear();
+    }
+};
+
+double length(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+// Where p is nearest on an arc's polyline: the distance, and the length along it from its start.
+struct OnPolyline {
+    double distance = HUGE_VAL, along = 0, total = 0;
+};
+OnPolyline locate(const Layout& l, int32_t arc, Vec2 p) {
+    const LayoutArc& a = l.arcs[std::size_t(arc)];
+    OnPolyline out;
+    double run = 0;
+    for (int32_t i = a.first; i + 1 < a.first + a.count; ++i) {
+        const Vec2 s = l.points[std::size_t(i)], e = l.points[std::size_t(i + 1)];
+        const double dx = e.x - s.x, dy = e.y - s.y, dd = dx * dx + dy * dy;
+        double t = dd > 0 ? ((p.x - s.x) * dx + (p.y - s.y) * dy) / dd : 0;
+        t = std::min(1.0, std::max(0.0, t));
+        const double d = std::hypot(s.x + t * dx - p.x, s.y + t * dy - p.y);
+        if (d < out.distance) out.distance = d, out.along = run + t * std::sqrt(dd);
+        run += std::sqrt(dd);
+    }
+    out.total = run;
+    return out;
+}
+
+int32_t side_sum(const Layout& l, const Divisions& d, const LayoutBlock& b, int32_t s) {
+    int32_t sum = 0;
+    for (int32_t i = b.side_start[s]; i < b.side_start[s + 1]; ++i) sum += d.n[std::size_t(l.block_arcs[std::size_t(b.first + i)] >> 1)];
+    return sum;
+}
+
+bool collapsed(const Layout& l, const Divisions& d, int32_t b) {
+    const LayoutBlock& block = l.blocks[std::size_t(b)];
+    return !d.transition[std::size_t(b)] && (side_sum(l, d, block, 0) == 0 || side_sum(l, d, block, 1) == 0);
+}
+
+double quad_area(const QuadMesh& m, int32_t q) {
+    double sum = 0;
+    for (int32_t k = 0; k < 4; ++k) {
+        const Vec2 a = m.vertices[std::size_t(m.quads[std::size_t(4 * q + k)])];
+        const Vec2 b = m.vertices[std::size_t(m.quads[std::size_t(4 * q + (k + 1) % 4)])];
+        sum += a.x * b.y - a.y * b.x;
+    }
+    return sum / 2;
+}
+
+// The interior singular points: layout nodes of kind singularity on no loop or feature arc.
+std::vector<int32_t> interior_singular_nodes(const Layout& l) {
+    std::vector<uint8_t> on_boundary(l.nodes.size(), 0);
+    for (const LayoutArc& a : l.arcs)
+        if (a.kind != ArcKind::interior) on_boundary[std::size_t(a.from)] = on_boundary[std::size_t(a.to)] = 1;
+    std::vector<int32_t> out;
+    for (int32_t n = 0; n < int32_t(l.nodes.size()); ++n)
+        if (l.nodes[std::size_t(n)].kind == NodeKind::singularity && !on_boundary[std::size_t(n)]) out.push_back(n);
+    return out;
+}
+
+struct Report {
+    double min_sj = 1, mean_sj_sum = 0, min_sj_no_collapse = 1, max_collapsed_fraction = 0;
+    int64_t quads = 0, meshes = 0, below_03 = 0, no_collapse = 0, no_collapse_below_03 = 0, no_collapse_irregular_mismatch = 0;
+    int32_t irregular_expected = 0, irregular_found = 0, irregular_mismatch = 0;
+    std::string first_irregular_note;
+};
+
+// What a quad mesh promises, as a list of problems (empty when every promise is kept).
+// `exact_boundary`: every loop edge is there, once (false where a collapse merged loop sides).
+std::string mesh_problems(const Run& r, Report* report = nullptr, bool exact_boundary = true) {
+    const Layout& l = *r.layout;
+    const Divisions& d = *r.divisions;
+    const QuadMesh& m = *r.quads;
+    std::ostringstream out;
+    int32_t notes = 0;
+    auto note = [&](const std::string& s) {
+        if (notes++ < 6) out << s << "; ";
+    };
+    const std::size_t nv = m.vertices.size();
+    const int32_t nq = m.quad_count();
+    if (m.vertex_kind.size() != nv || m.vertex_ref.size() != nv) return "per-vertex vectors of the wrong size";
+    if (m.quads.size() % 4 || m.quad_block.size() != std::size_t(nq) || m.quad_grid.size() != std::size_t(nq))
+        return "per-quad vectors of the wrong size";
+    double scale = 0;
+    for (const Vec2& p : l.points) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+    const double eps = 1e-9 * std::max(scale, 1e-300);
+
+    // Every quad: four distinct vertices, counter-clockwise, every corner turning left.
+    double min_sj = nq ? 1 : 0, sum_sj = 0;
+    for (int32_t q = 0; q < nq; ++q) {
+        const int32_t* v = m.quads.data() + 4 * q;
+        for (int32_t k = 0; k < 4; ++k)
+            if (v[k] < 0 || std::size_t(v[k]) >= nv || v[k] == v[(k + 1) % 4] || v[k] == v[(k + 2) % 4])
+                note("quad " + std::to_string(q) + " has a bad vertex list");
+        if (!(quad_area(m, q) > 0)) note("quad " + std::to_string(q) + " has area " + std::to_string(quad_area(m, q)));
+        double worst = 1;
+        for (int32_t k = 0; k < 4; ++k) {
+            const Vec2 a = m.vertices[std::size_t(v[(k + 3) % 4])], b = m.vertices[std::size_t(v[k])],
+                       c = m.vertices[std::size_t(v[(k + 1) % 4])];
+            const double e1x = c.x - b.x, e1y = c.y - b.y, e2x = a.x - b.x, e2y = a.y - b.y;
+            worst = std::min(worst, (e1x * e2y - e1y * e2x) / (std::hypot(e1x, e1y) * std::hypot(e2x, e2y)));
+        }
+        if (!(worst > 0)) note("quad " + std::to_string(q) + " of block " + std::to_string(m.quad_block[std::size_t(q)]) +
+                                " is inverted (scaled Jacobian " + std::to_string(worst) + ")");
+        if (std::fabs(worst - crossblock::scaled_jacobian(m, q)) > 1e-12) note("scaled_jacobian differs from its definition");
+        min_sj = std::min(min_sj, worst);
+        sum_sj += worst;
+        if (m.quad_block[std::size_t(q)] < 0 || collapsed(l, d, m.quad_block[std::size_t(q)]))
+            note("quad " + std::to_string(q) + " in a collapsed block or none");
+    }
+    if (m.quality.inverted != 0) note("quality.inverted " + std::to_string(m.quality.inverted));
+    if (std::fabs(m.quality.min_scaled_jacobian - min_sj) > 1e-12) note("quality.min_scaled_jacobian is not the least");
+    if (nq && std::fabs(m.quality.mean_scaled_jacobian - sum_sj / nq) > 1e-9) note("quality.mean_scaled_jacobian is not the mean");
+
+    // Each grid: ni * nj quads of its block, cell (i, j) the quad of its grid vertices.
+    std::map<std::pair<int32_t, int32_t>, int32_t> quad_of;  // (grid, first vertex) -> quad
+    std::vector<int32_t> per_grid(m.grids.size(), 0);
+    for (int32_t q = 0; q < nq; ++q) {
+        const int32_t g = m.quad_grid[std::size_t(q)];
+        if (g < 0 || std::size_t(g) >= m.grids.size()) {
+            note("quad of no grid");
+            continue;
+        }
+        ++per_grid[std::size_t(g)];
+        quad_of[{g, m.quads[std::size_t(4 * q)]}] = q;
+    }
+    int64_t cells = 0;
+    for (std::size_t g = 0; g < m.grids.size(); ++g) {
+        const crossblock::StructuredGrid& grid = m.grids[g];
+        cells += int64_t(grid.ni) * grid.nj;
+        if (per_grid[g] != grid.ni * grid.nj) note("grid " + std::to_string(g) + " has " + std::to_string(per_grid[g]) + " quads, not ni * nj");
+        auto vertex = [&](int32_t i, int32_t j) { return m.grid_vertices[std::size_t(grid.first + j * (grid.ni + 1) + i)]; };
+        for (int32_t j = 0; j < grid.nj; ++j)
+            for (int32_t i = 0; i < grid.ni; ++i) {
+                const auto it = quad_of.find({int32_t(g), vertex(i, j)});
+                const int32_t want[4] = {vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1)};
+                if (it == quad_of.end() || !std::equal(want, want + 4, m.quads.begin() + 4 * it->second) ||
+                    m.quad_block[std::size_t(it->second)] != grid.block)
+                    note("cell (" + std::to_string(i) + ", " + std::to_string(j) + ") of grid " + std::to_string(g) + " is no quad");
+            }
+    }
+    if (cells != nq) note("the grids hold " + std::to_string(cells) + " cells, the mesh " + std::to_string(nq) + " quads");
+
+    // Vertices keep to their kinds: on_arc ones on their arc's polyline.
+    for (std::size_t v = 0; v < nv; ++v)
+        if (m.vertex_kind[v] == VertexKind::on_arc) {
+            const int32_t e = m.vertex_ref[v];
+            if (e < 0 || std::size_t(e) >= l.arcs.size() || l.arcs[std::size_t(e)].kind == ArcKind::interior)
+                note("on_arc vertex of no loop or feature arc");
+            else if (locate(l, e, m.vertices[v]).distance > eps)
+                note("vertex " + std::to_string(v) + " is off its arc by " + std::to_string(locate(l, e, m.vertices[v]).distance));
+        }
+
+    // Conformity: an edge has one quad (then it is a chord of a loop arc, or, beside a collapsed
+    // block, of a feature arc) or two, run opposite ways.
+    std::map<std::pair<int32_t, int32_t>, std::vector<int32_t>> edges;  // (low, high) -> +-(quad + 1) by direction
+    for (int32_t q = 0; q < nq; ++q)
+        for (int32_t k = 0; k < 4; ++k) {
+            const int32_t a = m.quads[std::size_t(4 * q + k)], b = m.quads[std::size_t(4 * q + (k + 1) % 4)];
+            edges[{std::min(a, b), std::max(a, b)}].push_back(a < b ? q + 1 : -(q + 1));
+        }
+    // A collapse (Fig. 22) makes one fixed vertex of several that met across a collapsed
+    // block (at a fixed one, or their mean): off the other arcs by at most the zero arcs'
+    // lengths all told.
+    double merge_reach = 0;
+    for (std::size_t e = 0; e < l.arcs.size(); ++e)
+        if (d.n[e] == 0) merge_reach += locate(l, int32_t(e), l.points[std::size_t(l.arcs[e].first)]).total;
+    auto reach = [&](int32_t v) { return m.vertex_kind[std::size_t(v)] == VertexKind::fixed ? merge_reach + eps : eps; };
+    int32_t boundary_edges = 0;
+    double chord_tolerance = 0;
+    for (const auto& [edge, uses] : edges) {
+        if (uses.size() > 2) note("an edge of " + std::to_string(uses.size()) + " quads");
+        if (uses.size() == 2 && (uses[0] > 0) == (uses[1] > 0)) note("two quads run an edge the same way");
+        if (uses.size() != 1) continue;
+        ++boundary_edges;
+        const Vec2 a = m.vertices[std::size_t(edge.first)], b = m.vertices[std::size_t(edge.second)];
+        // The loop arc it is a chord of, and the polyline length ell between its ends.
+        double best = HUGE_VAL, ell = 0;
+        for (int32_t e = 0; e < int32_t(l.arcs.size()); ++e) {
+            // Beside a collapsed block a feature loses the quads on one side.
+            if (l.arcs[std::size_t(e)].kind == ArcKind::interior || (exact_boundary && l.arcs[std::size_t(e)].kind != ArcKind::boundary))
+                continue;
+            const OnPolyline pa = locate(l, e, a), pb = locate(l, e, b);
+            if (pa.distance > reach(edge.first) || pb.distance > reach(edge.second)) continue;
+            double run = std::fabs(pb.along - pa.along);
+            if (l.arcs[std::size_t(e)].from == l.arcs[std::size_t(e)].to) run = std::min(run, pa.total - run);
+            // Of two arcs between the same two nodes, the one the chord's middle is nearer.
+            const double middle = locate(l, e, 0.5 * (a + b)).distance;
+            if (middle < best) best = middle, ell = run;
+        }
+        if (best == HUGE_VAL) {
+            std::ostringstream where;
+            where << "an edge of one quad is on no loop arc" << (exact_boundary ? "" : " or feature arc") << ": (" << a.x << ", "
+                  << a.y << ") to (" << b.x << ", " << b.y << ")";
+            note(where.str());
+            continue;
+        }
+        // The polyline between the chord's ends lies in the ellipse with foci at them and
+        // major axis ell, so the area between chord and polyline is at most that ellipse's.
+        const double chord = length(a, b);
+        chord_tolerance += kPi / 4 * ell * std::sqrt(std::max(ell * ell - chord * chord, 0.0));
+        if (reach(edge.first) > eps || reach(edge.second) > eps) chord_tolerance += merge_reach * chord;
+    }
+    int32_t loop_divisions = 0;
+    for (std::size_t e = 0; e < l.arcs.size(); ++e) loop_divisions += l.arcs[e].kind == ArcKind::boundary ? d.n[e] : 0;
+    if (exact_boundary && boundary_edges != loop_divisions)
+        note(std::to_string(boundary_edges) + " edges of one quad, the loops have " + std::to_string(loop_divisions) + " divisions");
+
+    // Coverage: the quads' areas sum to the layout's (its polylines' area) within the chords' error.
+    double area = 0, layout_area = 0, collapsed_area = 0;
+    for (int32_t q = 0; q < nq; ++q) area += quad_area(m, q);
+    for (int32_t b = 0; b < int32_t(l.blocks.size()); ++b) {
+        layout_area += l.blocks[std::size_t(b)].area;
+        if (collapsed(l, d, b)) collapsed_area += l.blocks[std::size_t(b)].area;
+    }
+    const double tolerance = chord_tolerance + 2 * collapsed_area + 1e-9 * layout_area;
+    if (!(std::fabs(area - layout_area) <= tolerance))
+        note("quads cover " + std::to_string(area) + ", the layout " + std::to_string(layout_area) + ", tolerance " +
+             std::to_string(tolerance));
+
+    // Irregular vertices: interior ones of valence other than 4. Expected: one per interior
+    // singular point (of valence 4 + k), two per transition block.
+    std::vector<int32_t> valence(nv, 0);
+    for (int32_t v : m.quads) ++valence[std::size_t(v)];
+    int32_t irregular = 0;
+    for (std::size_t v = 0; v < nv; ++v) irregular += m.vertex_kind[v] == VertexKind::interior && valence[v] > 0 && valence[v] != 4;
+    if (irregular != m.quality.irregular_vertices) note("quality.irregular_vertices is not the count");
+    const std::vector<int32_t> singular = interior_singular_nodes(l);
+    const int32_t expected = int32_t(singular.size()) + 2 * int32_t(d.transition_blocks.size());
+    if (report) {
+        report->min_sj = std::min(report->min_sj, min_sj);
+        report->mean_sj_sum += sum_sj;
+        report->quads += nq;
+        report->meshes += 1;
+        report->below_03 += min_sj < 0.3;
+        report->max_collapsed_fraction = std::max(report->max_collapsed_fraction, collapsed_area / layout_area);
+        if (d.zero_segments == 0) {
+            ++report->no_collapse;
+            report->min_sj_no_collapse = std::min(report->min_sj_no_collapse, min_sj);
+            report->no_collapse_below_03 += min_sj < 0.3;
+            report->no_collapse_irregular_mismatch += irregular != expected;
+        }
+        report->irregular_expected += expected;
+        report->irregular_found += irregular;
+        if (irregular != expected) {
+            ++report->irregular_mismatch;
+            if (report->first_irregular_note.empty()) {
+                std::ostringstream why;
+                why << irregular << " irregular vertices, expected " << singular.size() << " singular points + 2 x "
+                    << d.transition_blocks.size() << " transitions; zero arcs " << d.zero_segments << "; singular valences:";
+                for (int32_t n : singular) {
+                    const Vec2 at = l.nodes[std::size_t(n)].at;
+                    // Smoothing moves it: the nearest vertex that has quads.
+                    int32_t found = -1;
+                    double nearest = HUGE_VAL;
+                    for (std::size_t v = 0; v < nv; ++v)
+                        if (valence[v] > 0 && length(m.vertices[v], at) < nearest)
+                            nearest = length(m.vertices[v], at), found = valence[v];
+                    why << " " << found << " (k " << r.field->singularities[std::size_t(l.nodes[std::size_t(n)].ref)].k << ")";
+                }
+                report->first_irregular_note = why.str();
+            }
+        }
+    }
+    return out.str();
+}
+
+// A loop through the points, none of them written as a corner.
+cbtest::LoopSpec loop_through(std::vector<Vec2> points) {
+    cbtest::LoopSpec l;
+    l.points = std::move(points);
+    l.corner.assign(l.points.size(), 0);
+    return l;
+}
+
+struct Known {
+    const char* name;
+    cbtest::DomainSpec spec;
+};
+
+std::vector<Known> known_shapes(double h) {
+    std::vector<Known> k(4);
+    k[0] = {"unit square", {}};
+    k[0].spec.outer = loop_through({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+    k[1] = {"L-shape", {}};
+    k[1].spec.outer = loop_through({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+    k[2] = {"disk", {}};
+    std::vector<Vec2> circle;
+    for (int i = 0; i < 96; ++i) circle.push_back({std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96)});
+    k[2].spec.outer = loop_through(circle);
+    k[3] = {"square with a square hole", {}};
+    k[3].spec.outer = loop_through({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
+    k[3].spec.holes.push_back(loop_through({{1, 1}, {1, 2}, {2, 2}, {2, 1}}));
+    for (Known& s : k) s.spec.size = h;
+    return k;
+}
+
+}  // namespace
+
+TEST_CASE("quad mesh: known shapes give valid, conforming, covering meshes with the singularities as irregular vertices") {
+    for (double h : {0.1, 0.05}) {
+        for (const Known& k : known_shapes(h)) {
+            const std::string name = k.name;
+            CAPTURE(name);
+            CAPTURE(h);
+            Run r(cbtest::render_cbg(k.spec));
+            REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
+            Report report;
+            CHECK(mesh_problems(r, &report) == "");
+            CHECK(report.irregular_found == report.irregular_expected);
+            CHECK(r.quads->quality.min_scaled_jacobian >= 0.3);
+            MESSAGE(name << " h " << h << ": " << r.layout->blocks.size() << " blocks, " << r.quads->quad_count() << " quads, min SJ "
+                         << r.quads->quality.min_scaled_jacobian << ", mean " << r.quads->quality.mean_scaled_jacobian << ", "
+                         << r.quads->quality.irregular_vertices << " irregular, " << r.quads->smoothing_sweeps << " sweeps");
+        }
+    }
+    // The unit square at h = 0.1: one 10 x 10 grid of squares, all of them exactly.
+    Run r(cbtest::render_cbg(known_shapes(0.1)[0].spec));
+    REQUIRE(r.error.empty());
+    REQUIRE(r.quads->grids.size() == 1);
+    CHECK(r.quads->grids[0].ni == 10);
+    CHECK(r.quads->grids[0].nj == 10);
+    CHECK(r.quads->quality.min_scaled_jacobian == doctest::Approx(1).epsilon(1e-9));
+    CHECK(r.quads->quality.irregular_vertices == 0);
+}
+
+TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh without an inverted quad") {
+    cbtest::Rng rng(777);
+    int32_t runs = 0, earlier = 0, failed = 0, invalid = 0, transitions = 0, collapses = 0;
+    Report report;
+    std::string first_failure, first_problem, earlier_failure, worst_note;
+    double worst = 1;
+    int32_t pinned_below = 0;
+    for (int k = 0; k < 150; ++k) {
+        const uint64_t seed = rng.next();
+        cbtest::Rng local(seed);
+        cbtest::DomainSpec s = cbtest::random_domain(local);
+        // The sizes of tests/test_divisions_pipeline.cpp's family.
+        if (s.size > 0) s.size = std::max(s.size, 0.05);
+        for (auto& mm : s.metric) {
+            mm.h1 = std::max(mm.h1, 0.04);
+            mm.h2 = std::max(mm.h2, 0.04);
+        }
+        Run r(cbtest::render_cbg(s));
+        ++runs;
+        if (!r.error.empty() && r.stage != "mesh") {
+            ++earlier;  // the earlier stages' own tests answer for these
+            if (earlier_failure.empty()) earlier_failure = "seed " + std::to_string(seed) + ", " + r.stage + ": " + r.error;
+            continue;
+        }
+        if (!r.error.empty()) {
+            ++failed;
+            if (failed <= 8) first_failure += "seed " + std::to_string(seed) + ": " + r.error + "\n";
+            continue;
+        }
+        transitions += int32_t(r.divisions->transition_blocks.size());
+        const bool collapse = r.divisions->zero_segments > 0;
+        collapses += collapse;
+        const std::string p = mesh_problems(r, &report, !collapse);
+        // The worst quad of the family, and whether the smoother could have moved any corner of it.
+        const QuadMesh& m = *r.quads;
+        for (int32_t q = 0; q < m.quad_count(); ++q)
+            if (crossblock::scaled_jacobian(m, q) < worst) {
+                worst = crossblock::scaled_jacobian(m, q);
+                int32_t movable = 0;
+                for (int32_t k = 0; k < 4; ++k) movable += m.vertex_kind[std::size_t(m.quads[std::size_t(4 * q + k)])] != VertexKind::fixed;
+                worst_note = "the worst quad, scaled Jacobian " + std::to_string(worst) + ": seed " + std::to_string(seed) + ", block " +
+                             std::to_string(m.quad_block[std::size_t(q)]) + ", " + std::to_string(movable) + " of its corners movable, " +
+                             std::to_string(r.divisions->zero_segments) + " zero arcs in the layout";
+            }
+        // Below the target: how many of those meshes have a worst quad with no movable corner.
+        if (m.quality.min_scaled_jacobian < 0.3)
+            for (int32_t q = 0; q < m.quad_count(); ++q)
+                if (crossblock::scaled_jacobian(m, q) == m.quality.min_scaled_jacobian) {
+                    int32_t movable = 0;
+                    for (int32_t k = 0; k < 4; ++k) movable += m.vertex_kind[std::size_t(m.quads[std::size_t(4 * q + k)])] != VertexKind::fixed;
+                    pinned_below += movable == 0;
+                    break;
+                }
+        if (!p.empty()) {
+            ++invalid;
+            if (invalid <= 8) first_problem += "seed " + std::to_string(seed) + ": " + p + "\n";
+        }
+    }
+    MESSAGE(runs << " random domains: " << earlier << " stopped before the mesh, " << failed << " mesh failures, " << invalid
+                 << " invalid meshes; " << report.quads << " quads; " << transitions << " transition blocks, " << collapses
+                 << " layouts with collapses; min scaled Jacobian " << report.min_sj << ", mean "
+                 << report.mean_sj_sum / std::max<int64_t>(report.quads, 1) << "; " << report.below_03 << " of " << report.meshes
+                 << " meshes have min SJ < 0.3 (the issue's target is >= 0.3); irregular vertices " << report.irregular_found
+                 << ", expected " << report.irregular_expected << ", " << report.irregular_mismatch << " meshes differ");
+    MESSAGE("of them " << report.no_collapse << " meshes without a zero arc: min scaled Jacobian " << report.min_sj_no_collapse << ", "
+                       << report.no_collapse_below_03 << " with min SJ < 0.3, " << report.no_collapse_irregular_mismatch
+                       << " whose irregular vertices differ from the singular points; the largest collapsed share of a layout's area "
+                       << report.max_collapsed_fraction);
+    MESSAGE(worst_note << "; of the meshes below 0.3, " << pinned_below << " have a worst quad of four fixed corners");
+    if (!earlier_failure.empty()) MESSAGE(earlier_failure);
+    if (!first_failure.empty()) MESSAGE(first_failure);
+    if (!first_problem.empty()) MESSAGE(first_problem);
+    if (!report.first_irregular_note.empty()) MESSAGE(report.first_irregular_note);
+    // Where the divisions collapse no block, every promise holds, the 0.3 included.
+    CHECK(report.no_collapse >= 10);
+    CHECK(report.no_collapse_below_03 == 0);
+    CHECK(report.no_collapse_irregular_mismatch == 0);
+    // The whole family. These fail today for reasons in the divisions stage (docs/mesh.md,
+    // "What fails"): zero arcs on blocks that are not thin pin quads between fixed vertices
+    // (the mesh failures) and merge singular points into collapsed lines (the irregular
+    // counts). They stay strict so that they pass once that is mended.
+    CHECK(failed == 0);
+    CHECK(invalid == 0);
+    CHECK(report.irregular_mismatch == 0);
+    CHECK(report.meshes >= 100);
+}
+
+TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3-valent and one 5-valent vertex") {
+    // The unit square, one block of four loop arcs, its sides given divisions a transition
+    // template admits (|side 0 - side 2| = |side 1 - side 3| = 1, every side >= 2), in each
+    // of the four places its two longer sides can be.
+    const std::vector<std::vector<int32_t>> cases = {{4, 3, 3, 2}, {2, 4, 3, 3}, {3, 2, 4, 3}, {3, 3, 2, 4},
+                                                     {7, 6, 6, 5}, {2, 3, 3, 2}, {9, 3, 8, 4}};
+    for (const std::vector<int32_t>& sides : cases) {
+        for (double aspect : {1.0, 3.0}) {
+            CAPTURE(sides[0]);
+            CAPTURE(sides[1]);
+            CAPTURE(sides[2]);
+            CAPTURE(sides[3]);
+            CAPTURE(aspect);
+            cbtest::DomainSpec spec;
+            spec.outer = loop_through({{0, 0}, {aspect, 0}, {aspect, 1}, {0, 1}});
+            spec.size = 0.25;
+            Run r(cbtest::render_cbg(spec), true);
+            REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
+            const Layout& l = *r.layout;
+            REQUIRE(l.blocks.size() == 1);
+            Divisions& d = *r.divisions;
+            const LayoutBlock& b = l.blocks[0];
+            for (int32_t s = 0; s < 4; ++s) {
+                REQUIRE(b.side_start[s + 1] - b.side_start[s] == 1);
+                d.n[std::size_t(l.block_arcs[std::size_t(b.first + b.side_start[s])] >> 1)] = sides[std::size_t(s)];
+            }
+            d.transition.assign(1, 1);
+            d.transition_blocks.assign(1, 0);
+            r.make_mesh();
+            const QuadMesh& m = *r.quads;
+            Report report;
+            CHECK(mesh_problems(r, &report) == "");
+            CHECK(m.grids.size() == 6);
+            std::vector<int32_t> valence(m.vertices.size(), 0);
+            for (int32_t v : m.quads) ++valence[std::size_t(v)];
+            int32_t three = 0, five = 0, other = 0;
+            for (std::size_t v = 0; v < valence.size(); ++v) {
+                if (m.vertex_kind[v] != VertexKind::interior) continue;
+                three += valence[v] == 3;
+                five += valence[v] == 5;
+                other += valence[v] != 3 && valence[v] != 4 && valence[v] != 5;
+            }
+            CHECK(three == 1);
+            CHECK(five == 1);
+            CHECK(other == 0);
+            CHECK(m.quality.irregular_vertices == 2);
+            MESSAGE("transition " << sides[0] << " " << sides[1] << " " << sides[2] << " " << sides[3] << " aspect " << aspect
+                                  << ": " << m.quad_count() << " quads, min SJ " << m.quality.min_scaled_jacobian);
+            CHECK(m.quality.min_scaled_jacobian >= 0.3);
+        }
+    }
+}
+
+TEST_CASE("quad mesh: a thin block between two nearly touching holes collapses and the mesh still conforms") {
+    // tests/test_divisions_pipeline.cpp's two holes, a fiftieth of the target size apart.
+    const double size = 0.25, gap = size / 50, side = 1, lift = side / 3, margin = 1;
+    const double ax0 = margin, ax1 = margin + side, bx0 = ax1 + gap, bx1 = bx0 + side;
+    const double ay0 = margin, ay1 = margin + side, by0 = ay0 + lift, by1 = ay1 + lift;
+    cbtest::DomainSpec s;
+    s.outer = loop_through({{0, 0}, {bx1 + margin, 0}, {bx1 + margin, by1 + margin}, {0, by1 + margin}});
+    s.holes.push_back(loop_through({{ax0, ay0}, {ax0, ay1}, {ax1, ay1}, {ax1, ay0}}));
+    s.holes.push_back(loop_through({{bx0, by0}, {bx0, by1}, {bx1, by1}, {bx1, by0}}));
+    s.size = size;
+    Run r(cbtest::render_cbg(s));
+    REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
+    const Layout& l = *r.layout;
+    const Divisions& d = *r.divisions;
+    REQUIRE(d.zero_segments >= 2);
+    int32_t collapsed_blocks = 0;
+    for (int32_t b = 0; b < int32_t(l.blocks.size()); ++b) {
+        if (!collapsed(l, d, b)) continue;
+        ++collapsed_blocks;
+        CHECK(std::count(r.quads->quad_block.begin(), r.quads->quad_block.end(), b) == 0);
+    }
+    CHECK(collapsed_blocks >= 1);
+    // Conforming, covering (within the collapsed area) and valid; the collapse merges the two
+    // hole sides, so their edges are no longer boundary edges of one quad each.
+    Report report;
+    CHECK(mesh_problems(r, &report, false) == "");
+    MESSAGE(l.blocks.size() << " blocks, " << collapsed_blocks << " collapsed, " << r.quads->quad_count() << " quads, min SJ "
+                            << r.quads->quality.min_scaled_jacobian << "; irregular " << report.irregular_found << ", expected "
+                            << report.irregular_expected);
+    if (!report.first_irregular_note.empty()) MESSAGE(report.first_irregular_note);
+}
+
+TEST_CASE("quad mesh: the same layout and divisions give the same mesh, bit for bit") {
+    const Known disk = known_shapes(0.1)[2];
+    Run a(cbtest::render_cbg(disk.spec)), b(cbtest::render_cbg(disk.spec));
+    REQUIRE(a.error.empty());
+    REQUIRE(b.error.empty());
+    CHECK(std::equal(a.quads->quads.begin(), a.quads->quads.end(), b.quads->quads.begin(), b.quads->quads.end()));
+    REQUIRE(a.quads->vertices.size() == b.quads->vertices.size());
+    for (std::size_t v = 0; v < a.quads->vertices.size(); ++v) CHECK(a.quads->vertices[v] == b.quads->vertices[v]);
+}
