@@ -124,21 +124,10 @@ double quad_area(const QuadMesh& m, int32_t q) {
     return sum / 2;
 }
 
-// The interior singular points: layout nodes of kind singularity on no loop or feature arc.
-std::vector<int32_t> interior_singular_nodes(const Layout& l) {
-    std::vector<uint8_t> on_boundary(l.nodes.size(), 0);
-    for (const LayoutArc& a : l.arcs)
-        if (a.kind != ArcKind::interior) on_boundary[std::size_t(a.from)] = on_boundary[std::size_t(a.to)] = 1;
-    std::vector<int32_t> out;
-    for (int32_t n = 0; n < int32_t(l.nodes.size()); ++n)
-        if (l.nodes[std::size_t(n)].kind == NodeKind::singularity && !on_boundary[std::size_t(n)]) out.push_back(n);
-    return out;
-}
-
 struct Report {
     double min_sj = 1, mean_sj_sum = 0, min_sj_no_collapse = 1, max_collapsed_fraction = 0;
     int64_t quads = 0, meshes = 0, below_03 = 0, no_collapse = 0, no_collapse_below_03 = 0, no_collapse_irregular_mismatch = 0;
-    int32_t irregular_expected = 0, irregular_found = 0, irregular_mismatch = 0;
+    int32_t irregular_expected = 0, irregular_found = 0, irregular_mismatch = 0, vertex_mismatch = 0;
     std::string first_irregular_note;
 };
 
@@ -295,15 +284,82 @@ std::string mesh_problems(const Run& r, Report* report = nullptr, bool exact_bou
         note("quads cover " + std::to_string(area) + ", the layout " + std::to_string(layout_area) + ", tolerance " +
              std::to_string(tolerance));
 
-    // Irregular vertices: interior ones of valence other than 4. Expected: one per interior
-    // singular point (of valence 4 + k), two per transition block.
+    // Irregular vertices: interior ones of valence other than 4. Zero arcs merge layout nodes
+    // into one vertex (node_vertex); a merged group of nodes contracts a disk of the layout
+    // to a point, so its valence is 4 plus the indices k (valence - 4) of the singular points
+    // in it: a 3-5 pair merged is regular. A group touching a loop or feature is a boundary
+    // vertex and not counted. Vertices that are no layout node are regular, but for the 3-
+    // and the 5-valent vertex of each transition block. So, per vertex, the valence must be the
+    // expected one; and the irregular count is the interior groups whose expected valence is
+    // not 4, plus two per transition block.
     std::vector<int32_t> valence(nv, 0);
     for (int32_t v : m.quads) ++valence[std::size_t(v)];
     int32_t irregular = 0;
     for (std::size_t v = 0; v < nv; ++v) irregular += m.vertex_kind[v] == VertexKind::interior && valence[v] > 0 && valence[v] != 4;
     if (irregular != m.quality.irregular_vertices) note("quality.irregular_vertices is not the count");
-    const std::vector<int32_t> singular = interior_singular_nodes(l);
-    const int32_t expected = int32_t(singular.size()) + 2 * int32_t(d.transition_blocks.size());
+    if (m.node_vertex.size() != l.nodes.size()) return out.str() + "node_vertex of the wrong size";
+    std::vector<uint8_t> node_on_boundary(l.nodes.size(), 0);
+    for (const LayoutArc& a : l.arcs)
+        if (a.kind != ArcKind::interior) node_on_boundary[std::size_t(a.from)] = node_on_boundary[std::size_t(a.to)] = 1;
+    std::vector<int32_t> group_k(nv, 0), group_nodes(nv, 0);
+    std::vector<uint8_t> group_boundary(nv, 0);
+    for (int32_t n = 0; n < int32_t(l.nodes.size()); ++n) {
+        const int32_t v = m.node_vertex[std::size_t(n)];
+        if (v < 0 || std::size_t(v) >= nv) return out.str() + "node_vertex out of range";
+        ++group_nodes[std::size_t(v)];
+        group_boundary[std::size_t(v)] |= node_on_boundary[std::size_t(n)];
+        if (l.nodes[std::size_t(n)].kind == NodeKind::singularity)
+            group_k[std::size_t(v)] += r.field->singularities[std::size_t(l.nodes[std::size_t(n)].ref)].k;
+    }
+    for (std::size_t e = 0; e < l.arcs.size(); ++e)
+        if (d.n[e] == 0 && m.node_vertex[std::size_t(l.arcs[e].from)] != m.node_vertex[std::size_t(l.arcs[e].to)])
+            note("the ends of zero arc " + std::to_string(e) + " are two vertices");
+    // Per transition block, its vertices of valence 3 and 5 that are no layout node.
+    std::map<int32_t, std::pair<int32_t, int32_t>> transition_irregular;
+    int32_t expected = 2 * int32_t(d.transition_blocks.size()), vertex_mismatch = 0;
+    std::string first_vertex_note;
+    for (std::size_t v = 0; v < nv; ++v) {
+        // (A collapsed block may also merge interior nodes onto a loop: then the vertex is not interior.)
+        if (group_boundary[v] && m.vertex_kind[v] == VertexKind::interior)
+            note("vertex " + std::to_string(v) + " has a node on a loop or feature but is interior");
+        if (m.vertex_kind[v] != VertexKind::interior || valence[v] == 0) continue;
+        if (group_nodes[v] > 0) {
+            const int32_t want = 4 + group_k[v];
+            expected += want != 4;
+            if (valence[v] != want && vertex_mismatch++ == 0) {
+                std::ostringstream why;
+                why << "vertex " << v << " at (" << m.vertices[v].x << ", " << m.vertices[v].y << ") of " << group_nodes[v]
+                    << " layout nodes, sum k " << group_k[v] << ": valence " << valence[v] << ", expected " << want;
+                first_vertex_note = why.str();
+            }
+            continue;
+        }
+        if (valence[v] == 4) continue;
+        // Not a node: one of a transition block's two, or a mismatch.
+        int32_t block = -1;
+        bool one_block = true;
+        for (int32_t q = 0; q < nq; ++q)
+            for (int32_t k = 0; k < 4; ++k)
+                if (m.quads[std::size_t(4 * q + k)] == int32_t(v)) {
+                    if (block >= 0 && block != m.quad_block[std::size_t(q)]) one_block = false;
+                    block = m.quad_block[std::size_t(q)];
+                }
+        if (one_block && block >= 0 && d.transition[std::size_t(block)] && (valence[v] == 3 || valence[v] == 5)) {
+            auto& counts = transition_irregular[block];
+            (valence[v] == 3 ? counts.first : counts.second) += 1;
+        } else if (vertex_mismatch++ == 0) {
+            std::ostringstream why;
+            why << "vertex " << v << " at (" << m.vertices[v].x << ", " << m.vertices[v].y << "), no layout node: valence "
+                << valence[v];
+            first_vertex_note = why.str();
+        }
+    }
+    for (int32_t b : d.transition_blocks) {
+        const auto it = transition_irregular.find(b);
+        if (it == transition_irregular.end() || it->second != std::make_pair(1, 1))
+            note("transition block " + std::to_string(b) + " has not one 3- and one 5-valent vertex");
+    }
+    if (vertex_mismatch > 0) note(std::to_string(vertex_mismatch) + " vertices of other valence than expected: " + first_vertex_note);
     if (report) {
         report->min_sj = std::min(report->min_sj, min_sj);
         report->mean_sj_sum += sum_sj;
@@ -319,24 +375,12 @@ std::string mesh_problems(const Run& r, Report* report = nullptr, bool exact_bou
         }
         report->irregular_expected += expected;
         report->irregular_found += irregular;
+        report->vertex_mismatch += vertex_mismatch;
         if (irregular != expected) {
             ++report->irregular_mismatch;
-            if (report->first_irregular_note.empty()) {
-                std::ostringstream why;
-                why << irregular << " irregular vertices, expected " << singular.size() << " singular points + 2 x "
-                    << d.transition_blocks.size() << " transitions; zero arcs " << d.zero_segments << "; singular valences:";
-                for (int32_t n : singular) {
-                    const Vec2 at = l.nodes[std::size_t(n)].at;
-                    // Smoothing moves it: the nearest vertex that has quads.
-                    int32_t found = -1;
-                    double nearest = HUGE_VAL;
-                    for (std::size_t v = 0; v < nv; ++v)
-                        if (valence[v] > 0 && length(m.vertices[v], at) < nearest)
-                            nearest = length(m.vertices[v], at), found = valence[v];
-                    why << " " << found << " (k " << r.field->singularities[std::size_t(l.nodes[std::size_t(n)].ref)].k << ")";
-                }
-                report->first_irregular_note = why.str();
-            }
+            if (report->first_irregular_note.empty())
+                report->first_irregular_note = std::to_string(irregular) + " irregular vertices, expected " + std::to_string(expected) +
+                                               "; zero arcs " + std::to_string(d.zero_segments) + "; " + first_vertex_note;
         }
     }
     return out.str();
@@ -464,7 +508,8 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
                  << " layouts with collapses; min scaled Jacobian " << report.min_sj << ", mean "
                  << report.mean_sj_sum / std::max<int64_t>(report.quads, 1) << "; " << report.below_03 << " of " << report.meshes
                  << " meshes have min SJ < 0.3 (the issue's target is >= 0.3); irregular vertices " << report.irregular_found
-                 << ", expected " << report.irregular_expected << ", " << report.irregular_mismatch << " meshes differ");
+                 << ", expected " << report.irregular_expected << ", " << report.irregular_mismatch << " meshes differ, "
+                 << report.vertex_mismatch << " vertices of another valence than expected");
     MESSAGE("of them " << report.no_collapse << " meshes without a zero arc: min scaled Jacobian " << report.min_sj_no_collapse << ", "
                        << report.no_collapse_below_03 << " with min SJ < 0.3, " << report.no_collapse_irregular_mismatch
                        << " whose irregular vertices differ from the singular points; the largest collapsed share of a layout's area "

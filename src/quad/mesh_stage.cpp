@@ -68,6 +68,7 @@ public:
         QuadMesh mesh(memory_);
         const std::size_t added = reserve_grids(mesh);
         merge_into(mesh, added);
+        mesh.node_vertex.assign(final_id_.begin(), final_id_.begin() + std::ptrdiff_t(layout_.nodes.size()));
         for (int32_t b = 0; b < int32_t(layout_.blocks.size()); ++b) mesh_block(mesh, b);
         return mesh;
     }

@@ -35,10 +35,12 @@ struct MeshQuality {
 
 struct QuadMesh {
     explicit QuadMesh(std::pmr::memory_resource* m)
-        : vertices(m), vertex_kind(m), vertex_ref(m), quads(m), quad_block(m), quad_grid(m), grids(m), grid_vertices(m) {}
+        : vertices(m), vertex_kind(m), vertex_ref(m), node_vertex(m), quads(m), quad_block(m), quad_grid(m), grids(m),
+          grid_vertices(m) {}
     std::pmr::vector<Vec2> vertices;
     std::pmr::vector<VertexKind> vertex_kind;
     std::pmr::vector<int32_t> vertex_ref;      // on_arc: the Layout arc; else -1
+    std::pmr::vector<int32_t> node_vertex;     // per Layout node: its vertex (several share one where arcs collapse)
     std::pmr::vector<int32_t> quads;           // 4 per quad, counter-clockwise
     std::pmr::vector<int32_t> quad_block;      // per quad: its layout block
     std::pmr::vector<int32_t> quad_grid;       // per quad: its StructuredGrid
