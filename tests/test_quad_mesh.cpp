@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -21,6 +22,7 @@
 #include "layout/layout_stage.hpp"
 #include "mesh/triangulate.hpp"
 #include "quad/mesh_stage.hpp"
+#include "quad/quad_smooth.hpp"
 #include "read_domain.hpp"
 
 using crossblock::ArcKind;
@@ -386,6 +388,83 @@ std::string mesh_problems(const Run& r, Report* report = nullptr, bool exact_bou
     return out.str();
 }
 
+// The best scaled Jacobian the quads at a fixed vertex can have: the angle inside the domain
+// there (the quads' corners at it, summed) shared evenly among them, sin(theta / quads); above
+// 1 when that share is more than half a turn, an error. Per vertex, 2 for a movable one.
+std::vector<double> fixed_vertex_bounds(const QuadMesh& m) {
+    std::vector<double> angle(m.vertices.size(), 0), bound(m.vertices.size(), 2);
+    std::vector<int32_t> count(m.vertices.size(), 0);
+    for (int32_t q = 0; q < m.quad_count(); ++q)
+        for (int32_t k = 0; k < 4; ++k) {
+            const int32_t v = m.quads[std::size_t(4 * q + k)];
+            const Vec2 a = m.vertices[std::size_t(m.quads[std::size_t(4 * q + (k + 1) % 4)])] - m.vertices[std::size_t(v)];
+            const Vec2 b = m.vertices[std::size_t(m.quads[std::size_t(4 * q + (k + 3) % 4)])] - m.vertices[std::size_t(v)];
+            angle[std::size_t(v)] += std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
+            ++count[std::size_t(v)];
+        }
+    for (std::size_t v = 0; v < m.vertices.size(); ++v)
+        if (m.vertex_kind[v] == VertexKind::fixed && count[v] > 0) {
+            const double share = angle[v] / count[v];
+            bound[v] = share > 0 && share < kPi ? std::sin(share) : 0;
+        }
+    return bound;
+}
+
+// A quad below `target` is forced there by the geometry when one of its corners is a fixed
+// vertex whose bound is below the target, or a corner below the target whose vertex and both
+// neighbours are fixed: no smoothing can lift it.
+bool forced_below(const QuadMesh& m, const std::vector<double>& bound, int32_t q, double target) {
+    const int32_t* v = m.quads.data() + 4 * q;
+    auto fixed = [&](int32_t k) { return m.vertex_kind[std::size_t(v[(k + 4) % 4])] == VertexKind::fixed; };
+    for (int32_t k = 0; k < 4; ++k) {
+        if (bound[std::size_t(v[k])] < target) return true;
+        if (fixed(k - 1) && fixed(k) && fixed(k + 1) &&
+            crossblock::corner_scaled_jacobian(m.vertices[std::size_t(v[(k + 3) % 4])], m.vertices[std::size_t(v[k])],
+                                               m.vertices[std::size_t(v[(k + 1) % 4])]) < target)
+            return true;
+    }
+    return false;
+}
+
+// Whether a free corner v of the quad is held below `target` by the corners that only it
+// moves (their other two vertices fixed): the best of their least over a fine grid of places
+// for v, 201 x 201 over a square of twice the longest edge round it, is below the target. An
+// interior v only (one that slides is left to the smoother's word).
+bool held_by_fixed_neighbours(const QuadMesh& m, int32_t q, double target) {
+    auto fixed = [&](int32_t v) { return m.vertex_kind[std::size_t(v)] == VertexKind::fixed; };
+    for (int32_t k = 0; k < 4; ++k) {
+        const int32_t v = m.quads[std::size_t(4 * q + k)];
+        if (m.vertex_kind[std::size_t(v)] != VertexKind::interior) continue;
+        std::vector<std::array<int32_t, 3>> corners;  // (previous, at, next), v among them
+        double reach = 0;
+        for (int32_t p = 0; p < m.quad_count(); ++p) {
+            const int32_t* w = m.quads.data() + 4 * p;
+            if (std::find(w, w + 4, v) == w + 4) continue;
+            for (int32_t i = 0; i < 4; ++i) {
+                const std::array<int32_t, 3> c = {w[(i + 3) % 4], w[i], w[(i + 1) % 4]};
+                int32_t free = 0;
+                for (int32_t u : c) free += !fixed(u) && u != v;
+                if (free == 0 && std::find(c.begin(), c.end(), v) != c.end()) corners.push_back(c);
+                reach = std::max(reach, length(m.vertices[std::size_t(w[i])], m.vertices[std::size_t(v)]));
+            }
+        }
+        if (corners.empty()) continue;
+        const Vec2 centre = m.vertices[std::size_t(v)];
+        double best = -2;
+        for (int32_t i = 0; i <= 200 && best < target; ++i)
+            for (int32_t j = 0; j <= 200 && best < target; ++j) {
+                const Vec2 p{centre.x + reach * (i / 100.0 - 1), centre.y + reach * (j / 100.0 - 1)};
+                auto place = [&](int32_t u) { return u == v ? p : m.vertices[std::size_t(u)]; };
+                double worst = 1;
+                for (const auto& c : corners)
+                    worst = std::min(worst, crossblock::corner_scaled_jacobian(place(c[0]), place(c[1]), place(c[2])));
+                best = std::max(best, worst);
+            }
+        if (best < target) return true;
+    }
+    return false;
+}
+
 // A loop through the points, none of them written as a corner.
 cbtest::LoopSpec loop_through(std::vector<Vec2> points) {
     cbtest::LoopSpec l;
@@ -451,7 +530,8 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
     Report report;
     std::string first_failure, first_problem, earlier_failure, worst_note;
     double worst = 1;
-    int32_t pinned_below = 0;
+    int32_t pinned_below = 0, forced_meshes = 0, lone_meshes = 0;
+    std::string below_list;
     for (int k = 0; k < 150; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
@@ -498,6 +578,26 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
                     pinned_below += movable == 0;
                     break;
                 }
+        // Below the target: forced by the geometry (every quad under 0.3 has a fixed corner
+        // that cannot give it 0.3), or not.
+        if (m.quality.min_scaled_jacobian < 0.3) {
+            const std::vector<double> bound = fixed_vertex_bounds(m);
+            bool forced = true, lone = true;
+            double least_bound = 2;
+            for (int32_t q = 0; q < m.quad_count(); ++q)
+                if (crossblock::scaled_jacobian(m, q) < 0.3) {
+                    forced = forced && forced_below(m, bound, q, 0.3);
+                    lone = lone && (forced_below(m, bound, q, 0.3) || held_by_fixed_neighbours(m, q, 0.3));
+                    for (int32_t k = 0; k < 4; ++k) least_bound = std::min(least_bound, bound[std::size_t(m.quads[std::size_t(4 * q + k)])]);
+                }
+            forced_meshes += forced;
+            lone_meshes += !forced && lone;
+            std::ostringstream line;
+            line << "seed " << seed << ": min SJ " << m.quality.min_scaled_jacobian
+                 << (forced ? ", forced" : lone ? ", held by fixed neighbours" : ", not forced")
+                 << " (least fixed-corner bound " << least_bound << "), " << r.divisions->zero_segments << " zero arcs\n";
+            below_list += line.str();
+        }
         if (!p.empty()) {
             ++invalid;
             if (invalid <= 8) first_problem += "seed " + std::to_string(seed) + ": " + p + "\n";
@@ -514,7 +614,13 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
                        << report.no_collapse_below_03 << " with min SJ < 0.3, " << report.no_collapse_irregular_mismatch
                        << " whose irregular vertices differ from the singular points; the largest collapsed share of a layout's area "
                        << report.max_collapsed_fraction);
-    MESSAGE(worst_note << "; of the meshes below 0.3, " << pinned_below << " have a worst quad of four fixed corners");
+    MESSAGE(worst_note << "; of the meshes below 0.3, " << pinned_below << " have a worst quad of four fixed corners, "
+                       << forced_meshes << " are forced there by the geometry (each quad under 0.3 has a fixed corner whose "
+                          "angle inside the domain, shared by its quads, has a sine under 0.3, or a corner under 0.3 "
+                          "of three fixed vertices), "
+                       << lone_meshes << " more are held there by fixed neighbours (each quad under 0.3 has a free corner "
+                          "whose corners among fixed vertices cannot all reach 0.3 wherever it goes, by a grid search):\n"
+                       << below_list);
     if (!earlier_failure.empty()) MESSAGE(earlier_failure);
     if (!first_failure.empty()) MESSAGE(first_failure);
     if (!first_problem.empty()) MESSAGE(first_problem);

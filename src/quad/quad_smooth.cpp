@@ -24,7 +24,7 @@ public:
     Smoother(QuadMesh& mesh, const Layout& layout, const SmoothOptions& options, std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), neighbour_start_(memory),
           neighbour_list_(memory), segment_hint_(memory), work_(memory), next_work_(memory), mark_(memory),
-          was_inverted_(memory) {
+          was_inverted_(memory), order_(memory) {
         build_adjacency();
     }
 
@@ -37,6 +37,7 @@ public:
         if (result.inverted_before > 0) untangle();
         result.sweeps = smooth();
         repair();
+        polish();
         if (inverted_quads() > 0) untangle();
         for (int32_t q = 0; q < quads; ++q) result.untangled += was_inverted_[std::size_t(q)] && quad_jacobian(q) > 0;
         return result;
@@ -285,6 +286,64 @@ private:
         }
     }
 
+    // A compass search on v's position for the largest least scaled Jacobian of the quads
+    // round v (each of their four corners): sixteen directions, a step that halves when none
+    // of them helps. The quads beyond v do not change, so the mesh's least value never drops.
+    // Returns the gain.
+    double maximise_worst(int32_t v) {
+        if (!movable(v)) return 0;
+        double step = 0.25 * mean_edge(v);
+        const double stop = 1e-4 * step;
+        Vec2& p = mesh_.vertices[std::size_t(v)];
+        const int32_t hint = segment_hint_[std::size_t(v)];
+        const double start = local_worst(v);
+        double current = start;
+        bool moved = false;
+        for (int32_t iteration = 0; iteration < 80 && step > stop; ++iteration) {
+            const Vec2 from = p;
+            Vec2 best_at = from;
+            double best = current;
+            for (int32_t d = 0; d < 16; ++d) {
+                const double angle = kPi / 8 * d;
+                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)});
+                const double s = local_worst(v);
+                if (s > best + 1e-12) best = s, best_at = p;
+            }
+            p = best_at;
+            if (best_at == from) {
+                step *= 0.5;
+            } else {
+                current = best;
+                moved = true;
+            }
+        }
+        if (!moved) segment_hint_[std::size_t(v)] = hint;
+        else if (mesh_.vertex_kind[std::size_t(v)] == VertexKind::on_arc) project(v, p);
+        return current - start;
+    }
+
+    // Max-min passes: the movable vertices round quads below polish_below, worst first, each
+    // moved to raise the least scaled Jacobian round it; until a pass gains nothing.
+    void polish() {
+        for (int32_t pass = 0; pass < options_.polish_passes; ++pass) {
+            work_.clear();
+            for (int32_t q = 0; q < mesh_.quad_count(); ++q)
+                if (quad_jacobian(q) < options_.polish_below)
+                    for (int32_t k = 0; k < 4; ++k) {
+                        const int32_t v = mesh_.quads[std::size_t(4 * q + k)];
+                        if (movable(v)) add_work(v);
+                    }
+            for (int32_t v : work_) mark_[std::size_t(v)] = 0;
+            if (work_.empty()) break;
+            order_.clear();
+            for (int32_t v : work_) order_.push_back({local_worst(v), v});
+            std::sort(order_.begin(), order_.end());
+            double gain = 0;
+            for (const auto& [worst, v] : order_) gain = std::max(gain, maximise_worst(v));
+            if (gain < 1e-6) break;
+        }
+    }
+
     QuadMesh& mesh_;
     const Layout& layout_;
     SmoothOptions options_;
@@ -294,6 +353,7 @@ private:
     std::pmr::vector<int32_t> work_, next_work_;
     std::pmr::vector<uint8_t> mark_;
     std::pmr::vector<uint8_t> was_inverted_;
+    std::pmr::vector<std::pair<double, int32_t>> order_;
 };
 
 }  // namespace

@@ -21,6 +21,10 @@ struct SmoothOptions {
     // After the sweeps, vertices whose worst adjacent corner is below this are optimised
     // one by one (the target is 0.3).
     double repair_below = 0.4;
+    // Then passes that raise the least scaled Jacobian round each movable vertex of a quad
+    // below this, worst first, at most polish_passes of them.
+    double polish_below = 0.7;
+    int32_t polish_passes = 50;
 };
 
 struct SmoothResult {
