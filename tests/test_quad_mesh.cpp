@@ -524,7 +524,7 @@ TEST_CASE("quad mesh: known shapes give valid, conforming, covering meshes with 
     CHECK(r.quads->quality.irregular_vertices == 0);
 }
 
-TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh without an inverted quad") {
+TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh without an inverted quad") {
     cbtest::Rng rng(777);
     int32_t runs = 0, earlier = 0, failed = 0, invalid = 0, transitions = 0, collapses = 0;
     Report report;
@@ -532,7 +532,7 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
     double worst = 1;
     int32_t pinned_below = 0, forced_meshes = 0, lone_meshes = 0;
     std::string below_list;
-    for (int k = 0; k < 150; ++k) {
+    for (int k = 0; k < 300; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
         cbtest::DomainSpec s = cbtest::random_domain(local);
@@ -626,7 +626,7 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
     if (!first_problem.empty()) MESSAGE(first_problem);
     if (!report.first_irregular_note.empty()) MESSAGE(report.first_irregular_note);
     // Where the divisions collapse no block, every promise holds, the issue's 0.3 included.
-    CHECK(report.no_collapse >= 10);
+    CHECK(report.no_collapse >= 20);
     CHECK(report.no_collapse_below_03 == 0);
     CHECK(report.no_collapse_irregular_mismatch == 0);
     // The whole family. These fail today for reasons in the divisions stage (docs/mesh.md,
@@ -636,7 +636,7 @@ TEST_CASE("quad mesh: 150 seeded random domains with holes and features mesh wit
     CHECK(failed == 0);
     CHECK(invalid == 0);
     CHECK(report.irregular_mismatch == 0);
-    CHECK(report.meshes >= 100);
+    CHECK(report.meshes >= 200);
 }
 
 TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3-valent and one 5-valent vertex") {

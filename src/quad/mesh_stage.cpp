@@ -558,11 +558,27 @@ private:
     const int32_t local = quad - first_quad;
     Vec2 centre{0, 0};
     for (int32_t k = 0; k < 4; ++k) centre = centre + 0.25 * mesh.vertices[std::size_t(mesh.quads[std::size_t(4 * quad + k)])];
+    // A corner no smoothing can mend: its vertex and both neighbours fixed (where a collapse
+    // merged a block corner onto a loop, say).
+    const int32_t* q = mesh.quads.data() + 4 * std::size_t(quad);
+    auto fixed = [&](int32_t k) { return mesh.vertex_kind[std::size_t(q[(k + 4) % 4])] == VertexKind::fixed; };
+    int32_t pinned = -1;
+    for (int32_t k = 0; k < 4 && pinned < 0; ++k)
+        if (fixed(k - 1) && fixed(k) && fixed(k + 1) &&
+            corner_scaled_jacobian(mesh.vertices[std::size_t(q[(k + 3) % 4])], mesh.vertices[std::size_t(q[k])],
+                                   mesh.vertices[std::size_t(q[(k + 1) % 4])]) <= 0)
+            pinned = k;
+    char why[160] = "";
+    if (pinned >= 0) {
+        const Vec2 p = mesh.vertices[std::size_t(q[pinned])];
+        std::snprintf(why, sizeof why, "; its corner at (%.6g, %.6g) and both neighbours are fixed vertices (layout nodes, collapses)",
+                      p.x, p.y);
+    }
     fail(Status::stage, {},
          "mesh: %d quads are inverted after untangling; the first, quad %d, is cell (%d, %d) of patch %d of block %d, "
-         "near (%.6g, %.6g), scaled Jacobian %.3g",
+         "near (%.6g, %.6g), scaled Jacobian %.3g%s",
          mesh.quality.inverted, quad, grid.ni > 0 ? local % grid.ni : 0, grid.ni > 0 ? local / grid.ni : 0, grid.patch,
-         grid.block, centre.x, centre.y, scaled_jacobian(mesh, quad));
+         grid.block, centre.x, centre.y, scaled_jacobian(mesh, quad), why);
 }
 
 }  // namespace

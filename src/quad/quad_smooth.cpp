@@ -23,9 +23,11 @@ class Smoother {
 public:
     Smoother(QuadMesh& mesh, const Layout& layout, const SmoothOptions& options, std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), neighbour_start_(memory),
-          neighbour_list_(memory), segment_hint_(memory), work_(memory), next_work_(memory), mark_(memory),
+          neighbour_list_(memory), along_(memory), s_(memory), bound_lo_(memory), bound_hi_(memory), before_(memory),
+          after_(memory), work_(memory), next_work_(memory), mark_(memory),
           was_inverted_(memory), order_(memory) {
         build_adjacency();
+        build_arc_order();
     }
 
     SmoothResult run() {
@@ -76,7 +78,6 @@ private:
             }
             neighbour_start_[v + 1] = int32_t(neighbour_list_.size());
         }
-        segment_hint_.assign(n, -1);
         mark_.assign(n, 0);
     }
 
@@ -122,49 +123,111 @@ private:
         return s;
     }
 
-    // The nearest point to p on v's arc polyline; the search starts at the piece found last
-    // time and walks while it gets nearer, so that sliding costs little on long loops.
-    Vec2 project(int32_t v, Vec2 p) {
-        const LayoutArc& arc = layout_.arcs[std::size_t(mesh_.vertex_ref[std::size_t(v)])];
-        const Vec2* pts = layout_.points.data() + arc.first;
-        const int32_t pieces = arc.count - 1;
-        if (pieces < 1) return pts[0];
-        auto nearest_on = [&](int32_t s, Vec2& out) {
-            const Vec2 a = pts[s], d = pts[s + 1] - pts[s];
-            const double dd = dot(d, d);
-            double t = dd > 0 ? dot(p - a, d) / dd : 0;
-            t = std::min(1.0, std::max(0.0, t));
-            out = a + t * d;
-            const Vec2 e = p - out;
-            return dot(e, e);
-        };
-        int32_t& hint = segment_hint_[std::size_t(v)];
-        int32_t lo, hi;
-        if (hint < 0 || hint >= pieces)
-            lo = 0, hi = pieces - 1;
-        else
-            lo = std::max(hint - 4, 0), hi = std::min(hint + 4, pieces - 1);
-        Vec2 best_point = pts[0], q;
-        double best = HUGE_VAL;
-        int32_t best_piece = lo;
-        for (int32_t s = lo; s <= hi; ++s) {
-            const double d = nearest_on(s, q);
-            if (d < best) best = d, best_point = q, best_piece = s;
+    // Arc length along the Layout's polylines: along_[i] for point i of its arc, from the arc's
+    // first point. Each on_arc vertex keeps its place among the vertices on its arc: it slides
+    // between the arc lengths of the one before and the one after (the arc's ends for the
+    // first and the last), never onto or past them, so no boundary edge folds back.
+    void build_arc_order() {
+        along_.assign(layout_.points.size(), 0);
+        for (const LayoutArc& a : layout_.arcs)
+            for (int32_t i = a.first + 1; i < a.first + a.count; ++i) {
+                const Vec2 d = layout_.points[std::size_t(i)] - layout_.points[std::size_t(i - 1)];
+                along_[std::size_t(i)] = along_[std::size_t(i - 1)] + std::sqrt(dot(d, d));
+            }
+        const std::size_t n = mesh_.vertices.size();
+        s_.assign(n, 0);
+        before_.assign(n, -1);
+        after_.assign(n, -1);
+        bound_lo_.assign(n, 0);
+        bound_hi_.assign(n, 0);
+        double scale = 0;
+        for (const Vec2& p : layout_.points) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+        // Entries ((arc, arc length), vertex): the on_arc vertices, and the fixed vertices on
+        // their arc next to them (a collapse may fix one in an arc's middle).
+        std::pmr::vector<std::pair<std::pair<int32_t, double>, int32_t>> entries(s_.get_allocator());
+        for (int32_t v = 0; v < int32_t(n); ++v) {
+            if (mesh_.vertex_kind[std::size_t(v)] != VertexKind::on_arc) continue;
+            const int32_t e = mesh_.vertex_ref[std::size_t(v)];
+            const LayoutArc& arc = layout_.arcs[std::size_t(e)];
+            bound_hi_[std::size_t(v)] = arc_length(arc);
+            s_[std::size_t(v)] = nearest_on_arc(arc, at(v), 0, arc_length(arc), nullptr);
+            entries.push_back({{e, s_[std::size_t(v)]}, v});
+            for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
+                const int32_t u = neighbour_list_[std::size_t(i)];
+                if (mesh_.vertex_kind[std::size_t(u)] != VertexKind::fixed) continue;
+                Vec2 q;
+                const double su = nearest_on_arc(arc, at(u), 0, arc_length(arc), &q);
+                const Vec2 d = q - at(u);
+                if (dot(d, d) <= 1e-18 * scale * scale) entries.push_back({{e, su}, u});
+            }
         }
-        for (int32_t s = lo - 1; s >= 0 && best_piece == s + 1; --s) {
-            const double d = nearest_on(s, q);
-            if (d < best) best = d, best_point = q, best_piece = s;
+        std::sort(entries.begin(), entries.end());
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const int32_t v = entries[i].second, e = entries[i].first.first;
+            if (mesh_.vertex_kind[std::size_t(v)] != VertexKind::on_arc) continue;
+            if (i > 0 && entries[i - 1].first.first == e) {
+                const int32_t u = entries[i - 1].second;
+                if (mesh_.vertex_kind[std::size_t(u)] == VertexKind::on_arc) before_[std::size_t(v)] = u;
+                else bound_lo_[std::size_t(v)] = entries[i - 1].first.second;
+            }
+            if (i + 1 < entries.size() && entries[i + 1].first.first == e) {
+                const int32_t u = entries[i + 1].second;
+                if (mesh_.vertex_kind[std::size_t(u)] == VertexKind::on_arc) after_[std::size_t(v)] = u;
+                else bound_hi_[std::size_t(v)] = entries[i + 1].first.second;
+            }
         }
-        for (int32_t s = hi + 1; s < pieces && best_piece == s - 1; ++s) {
-            const double d = nearest_on(s, q);
-            if (d < best) best = d, best_point = q, best_piece = s;
-        }
-        hint = best_piece;
-        return best_point;
     }
 
-    Vec2 constrained(int32_t v, Vec2 p) {
-        return mesh_.vertex_kind[std::size_t(v)] == VertexKind::on_arc ? project(v, p) : p;
+    double arc_length(const LayoutArc& arc) const { return along_[std::size_t(arc.first + arc.count - 1)]; }
+
+    // The nearest point to p on the arc's polyline between arc lengths lo and hi; returns its
+    // arc length, the point into *out. The pieces are found by bisection on along_.
+    double nearest_on_arc(const LayoutArc& arc, Vec2 p, double lo, double hi, Vec2* out) const {
+        const Vec2* pts = layout_.points.data() + arc.first;
+        const double* s = along_.data() + arc.first;
+        const int32_t pieces = arc.count - 1;
+        if (pieces < 1) {
+            if (out) *out = pts[0];
+            return 0;
+        }
+        int32_t first = int32_t(std::upper_bound(s, s + arc.count, lo) - s) - 1;
+        first = std::min(std::max(first, 0), pieces - 1);
+        double best = HUGE_VAL, best_s = lo;
+        Vec2 best_point = pts[first];
+        for (int32_t i = first; i < pieces && (i == first || s[i] <= hi); ++i) {
+            const Vec2 a = pts[i], d = pts[i + 1] - pts[i];
+            const double length = s[i + 1] - s[i];
+            double t = length > 0 ? dot(p - a, d) / (length * length) : 0;
+            // Keep to [lo, hi] on this piece.
+            const double t_lo = length > 0 ? (lo - s[i]) / length : 0, t_hi = length > 0 ? (hi - s[i]) / length : 0;
+            t = std::min(std::min(1.0, t_hi), std::max(std::max(0.0, t_lo), t));
+            const Vec2 q = a + t * d, e = p - q;
+            if (dot(e, e) < best) best = dot(e, e), best_point = q, best_s = s[i] + t * length;
+        }
+        if (out) *out = best_point;
+        return best_s;
+    }
+
+    // Where v may go near p: p itself for an interior vertex; for an on_arc one the nearest
+    // point of its arc strictly between its neighbours along the arc (a hundredth of the gap
+    // from each), its arc length into *s.
+    Vec2 constrained(int32_t v, Vec2 p, double* s = nullptr) const {
+        if (mesh_.vertex_kind[std::size_t(v)] != VertexKind::on_arc) return p;
+        const LayoutArc& arc = layout_.arcs[std::size_t(mesh_.vertex_ref[std::size_t(v)])];
+        const int32_t b = before_[std::size_t(v)], a = after_[std::size_t(v)];
+        const double lo = b >= 0 ? s_[std::size_t(b)] : bound_lo_[std::size_t(v)];
+        const double hi = a >= 0 ? s_[std::size_t(a)] : bound_hi_[std::size_t(v)];
+        const double margin = 0.01 * std::max(hi - lo, 0.0);
+        Vec2 out;
+        const double at_s = nearest_on_arc(arc, p, lo + margin, std::max(hi - margin, lo + margin), &out);
+        if (s) *s = at_s;
+        return out;
+    }
+
+    // Moves v to q, a place constrained() gave, and keeps its arc length.
+    void place(int32_t v, Vec2 q, double s) {
+        mesh_.vertices[std::size_t(v)] = q;
+        if (mesh_.vertex_kind[std::size_t(v)] == VertexKind::on_arc) s_[std::size_t(v)] = s;
     }
 
     double mean_edge(int32_t v) const {
@@ -184,18 +247,19 @@ private:
         double step = 0.25 * mean_edge(v);
         const double stop = 1e-3 * step;
         Vec2& p = mesh_.vertices[std::size_t(v)];
-        const int32_t hint = segment_hint_[std::size_t(v)];
         Score current = local_score(v, threshold);
         bool moved = false;
+        double best_s = s_[std::size_t(v)];
         for (int32_t iteration = 0; iteration < 60 && step > stop; ++iteration) {
             const Vec2 from = p;
             Vec2 best_at = from;
             Score best = current;
             for (int32_t d = 0; d < 8; ++d) {
                 const double angle = kPi / 4 * d;
-                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)});
-                const Score s = local_score(v, threshold);
-                if (s.better_than(best)) best = s, best_at = p;
+                double s = 0;
+                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)}, &s);
+                const Score score = local_score(v, threshold);
+                if (score.better_than(best)) best = score, best_at = p, best_s = s;
             }
             p = best_at;
             if (best_at == from) {
@@ -205,8 +269,7 @@ private:
                 moved = true;
             }
         }
-        if (!moved) segment_hint_[std::size_t(v)] = hint;
-        else if (mesh_.vertex_kind[std::size_t(v)] == VertexKind::on_arc) project(v, p);  // the hint of where it is
+        if (moved) place(v, p, best_s);
         return moved;
     }
 
@@ -254,16 +317,16 @@ private:
                 Vec2 sum{0, 0};
                 for (int32_t i = a; i < b; ++i) sum = sum + at(neighbour_list_[std::size_t(i)]);
                 const Vec2 old = at(v);
-                const int32_t hint = segment_hint_[std::size_t(v)];
                 const double before = local_worst(v);
-                const Vec2 target = constrained(v, (1.0 / (b - a)) * sum);
+                double s = 0;
+                const Vec2 target = constrained(v, (1.0 / (b - a)) * sum, &s);
                 mesh_.vertices[std::size_t(v)] = target;
                 const double after = local_worst(v);
                 if (!(after > 0) || after < std::min(before, options_.guard)) {
                     mesh_.vertices[std::size_t(v)] = old;
-                    segment_hint_[std::size_t(v)] = hint;
                     continue;
                 }
+                place(v, target, s);
                 const double scale = mean_edge(v);
                 const Vec2 d = target - old;
                 if (scale > 0) largest_move = std::max(largest_move, std::sqrt(dot(d, d)) / scale);
@@ -295,9 +358,8 @@ private:
         double step = 0.25 * mean_edge(v);
         const double stop = 1e-4 * step;
         Vec2& p = mesh_.vertices[std::size_t(v)];
-        const int32_t hint = segment_hint_[std::size_t(v)];
         const double start = local_worst(v);
-        double current = start;
+        double current = start, best_s = s_[std::size_t(v)];
         bool moved = false;
         for (int32_t iteration = 0; iteration < 80 && step > stop; ++iteration) {
             const Vec2 from = p;
@@ -305,9 +367,10 @@ private:
             double best = current;
             for (int32_t d = 0; d < 16; ++d) {
                 const double angle = kPi / 8 * d;
-                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)});
-                const double s = local_worst(v);
-                if (s > best + 1e-12) best = s, best_at = p;
+                double s = 0;
+                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)}, &s);
+                const double worst = local_worst(v);
+                if (worst > best + 1e-12) best = worst, best_at = p, best_s = s;
             }
             p = best_at;
             if (best_at == from) {
@@ -317,8 +380,7 @@ private:
                 moved = true;
             }
         }
-        if (!moved) segment_hint_[std::size_t(v)] = hint;
-        else if (mesh_.vertex_kind[std::size_t(v)] == VertexKind::on_arc) project(v, p);
+        if (moved) place(v, p, best_s);
         return current - start;
     }
 
@@ -349,7 +411,10 @@ private:
     SmoothOptions options_;
     std::pmr::vector<int32_t> quad_start_, quad_list_;          // vertex -> quads round it
     std::pmr::vector<int32_t> neighbour_start_, neighbour_list_;  // vertex -> edge neighbours
-    std::pmr::vector<int32_t> segment_hint_;                    // on_arc: its polyline piece
+    std::pmr::vector<double> along_;                            // per Layout point: arc length from its arc's start
+    std::pmr::vector<double> s_;                                // on_arc: its arc length
+    std::pmr::vector<double> bound_lo_, bound_hi_;              // on_arc: the fixed bounds of its slide
+    std::pmr::vector<int32_t> before_, after_;                  // on_arc: its on_arc neighbours along the arc, or -1
     std::pmr::vector<int32_t> work_, next_work_;
     std::pmr::vector<uint8_t> mark_;
     std::pmr::vector<uint8_t> was_inverted_;
