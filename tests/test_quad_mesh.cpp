@@ -629,10 +629,10 @@ TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh wit
     CHECK(report.no_collapse >= 20);
     CHECK(report.no_collapse_below_03 == 0);
     CHECK(report.no_collapse_irregular_mismatch == 0);
-    // The whole family. These fail today for reasons in the divisions stage (docs/mesh.md,
-    // "What fails"): zero arcs on blocks that are not thin pin quads between fixed vertices
-    // (the mesh failures) and merge singular points into collapsed lines (the irregular
-    // counts). They stay strict so that they pass once that is mended.
+    // The whole family. `failed` is 3 today for a reason in the divisions stage (docs/mesh.md,
+    // "What fails"): collapses of tiny blocks merge a singular point into its landing on a
+    // straight loop, so a block corner there is flat between fixed vertices. It stays strict
+    // so that it passes once that is mended.
     CHECK(failed == 0);
     CHECK(invalid == 0);
     CHECK(report.irregular_mismatch == 0);
