@@ -151,15 +151,19 @@ bench: $(BENCH)
 DEMO_INPUT := examples/geometries/naca0012.cbg
 demo: $(CLI)
 	@mkdir -p $(BUILD)/demo
-	$(CLI) --until divisions --svg --vtk --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
+	$(CLI) --svg --msh --vtk --plot3d --report $(BUILD)/demo/naca0012.json -o $(BUILD)/demo $(DEMO_INPUT)
 	@echo
-	@echo "demo: $(DEMO_INPUT) validated, triangulated, given its cross-field, cut into blocks and given division numbers (the mesh stage is not implemented yet)"
-	@echo "  picture: $(BUILD)/demo/naca0012.svg (the blocks, the separatrices between them, singularities and corners, each arc's (target, divisions))"
-	@echo "  layout:  $(BUILD)/demo/naca0012.vtk (legacy VTK: a poly-line per arc with its divisions and target, a vertex per node)"
-	@echo "  report:  $(BUILD)/demo/naca0012.json"
+	@echo "demo: $(DEMO_INPUT) validated, triangulated, given its cross-field, cut into blocks, given division numbers and meshed"
+	@echo "  picture:      $(BUILD)/demo/naca0012.svg (the quad mesh, coloured by block, irregular vertices as dots)"
+	@echo "  Gmsh:         $(BUILD)/demo/naca0012.msh (MSH 4.1: the quads, a physical group per block and per loop)"
+	@echo "  VTK:          $(BUILD)/demo/naca0012.vtk (legacy VTK: the quads with block id and scaled Jacobian)"
+	@echo "  PLOT3D:       $(BUILD)/demo/naca0012.xyz (multiblock, whole, formatted, 2D: a grid per block)"
+	@echo "  connectivity: $(BUILD)/demo/naca0012.conn (each grid side's neighbour runs, or its loop)"
+	@echo "  report:       $(BUILD)/demo/naca0012.json"
 	@echo "  field:   singularities $$(grep -o '"negative": [0-9]*, "positive": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"poincare_hopf_ok": [a-z]*' $(BUILD)/demo/naca0012.json)"
 	@echo "  layout:  $$(grep -o '"blocks": [0-9]*, "t_junctions": [0-9]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"blocks_valid": [a-z]*' $(BUILD)/demo/naca0012.json)"
 	@echo "  divisions: $$(grep -o '"segments": [0-9]*, "status": "[a-z]*", "objective": [0-9.e+-]*' $(BUILD)/demo/naca0012.json), $$(grep -o '"transition_blocks": \[[0-9, ]*\]' $(BUILD)/demo/naca0012.json)"
+	@echo "  mesh:    $$(grep -o '"quads": [0-9]*, "vertices": [0-9]*, "irregular_vertices": [0-9]*, "min_scaled_jacobian": [0-9.e+-]*' $(BUILD)/demo/naca0012.json)"
 
 # --- fuzzing (clang, libFuzzer) -------------------------------------------------------------
 

@@ -27,7 +27,7 @@
 !         fixed-length character variable holding a file name or geometry text just works;
 !       - arrays are assumed-shape on input and copied into allocatable arrays on output:
 !         nothing points into the library's arena once a wrapper returns;
-!       - messages, the report, SVG, MSH, VTK and geometry text come back as
+!       - messages, the report, SVG, MSH, VTK, PLOT3D, connectivity and geometry text come back as
 !         deferred-length allocatable strings of any length: character(len=:), allocatable;
 !       - every wrapper that can fail has a last optional argument `ierr` (default integer):
 !         present, it receives the status (CB_OK = 0 on success; the message is then in
@@ -53,6 +53,12 @@
 !   - The divisions are 1-based the same way: cbf_result_segment_divisions takes an arc
 !     number, cbf_result_block_divisions a block number and gives n_sides(4) for its sides 1
 !     to 4 and a logical transition; the status stays a CB_DIVISIONS_* value.
+!   - The quad mesh too: cbf_result_quad_mesh gives quads(4, nq) as 1-based vertex numbers
+!     (columns of its xy(2, nv)) and quad_block(nq) as block numbers; cbf_result_grid takes
+!     a grid number (1 to n_grids, PLOT3D's block number) and gives its block number, its
+!     patch number (1 for a grid block, 1 to 6 in a transition block: C's patch + 1), and
+!     its points as vertices(ni + 1, nj + 1) and xy(2, ni + 1, nj + 1), where (i, j) is C's
+!     point (i - 1, j - 1).
 !   - Messages are the C library's: an index out of range is named as C's 0-based index.
 !   - Coordinates are real(c_double) arrays of shape (2, n) in Fortran order: xy(1, i) and
 !     xy(2, i) are x and y of point i; C's "n x 2 doubles, row-major" is exactly that
@@ -189,6 +195,7 @@ module crossblock
     type(c_ptr) :: progress_user = c_null_ptr     ! passed to progress
     integer(c_int64_t) :: max_division_nodes = 0  ! branch-and-bound node limit of the division search; default 200000
     real(c_double) :: max_division_seconds = 0    ! > 0: wall-clock limit of that search; default 0, none
+    integer(c_int32_t) :: mesh_smoothing_sweeps = 0 ! >= 0: at most this many quad mesh smoothing sweeps; default 20
   end type cb_options
 
   ! ------------------------------------------------------------------------- callbacks --
@@ -250,6 +257,8 @@ module crossblock
   public :: cb_result_layout_counts, cb_result_layout_node, cb_result_layout_arc, cb_result_block, &
             cb_result_block_side
   public :: cb_result_divisions_summary, cb_result_segment_divisions, cb_result_block_divisions
+  public :: cb_result_mesh_summary, cb_result_quad_mesh, cb_result_grid, cb_result_plot3d, &
+            cb_result_connectivity
 
   interface
     ! --- version, status
@@ -647,6 +656,52 @@ module crossblock
       integer(c_int32_t), intent(inout) :: transition
       integer(c_int32_t) :: status
     end function cb_result_block_divisions
+    ! The quad mesh (from CB_STAGE_MESH on).
+    function cb_result_mesh_summary(r, n_vertices, n_quads, n_grids, irregular_vertices, min_scaled_jacobian, &
+                                    mean_scaled_jacobian) bind(C, name="cb_result_mesh_summary") result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: r
+      integer(c_int32_t), intent(inout) :: n_vertices, n_quads, n_grids, irregular_vertices
+      real(c_double), intent(inout) :: min_scaled_jacobian, mean_scaled_jacobian
+      integer(c_int32_t) :: status
+    end function cb_result_mesh_summary
+    ! xy: n_vertices x 2 doubles; quads: n_quads x 4 0-based vertex indices; quad_block: n_quads
+    ! 0-based block indices (c_f_pointer them to (2, n_vertices), (4, n_quads) and (n_quads)).
+    function cb_result_quad_mesh(r, xy, n_vertices, quads, quad_block, n_quads) bind(C, name="cb_result_quad_mesh") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      type(c_ptr), intent(inout) :: xy
+      integer(c_int32_t), intent(inout) :: n_vertices
+      type(c_ptr), intent(inout) :: quads, quad_block
+      integer(c_int32_t), intent(inout) :: n_quads
+      integer(c_int32_t) :: status
+    end function cb_result_quad_mesh
+    ! i, block and patch are 0-based; vertices: (ni + 1) * (nj + 1) 0-based vertex indices and
+    ! xy twice as many doubles, point (i, j) at j * (ni + 1) + i (c_f_pointer them to
+    ! (ni + 1, nj + 1) and (2, ni + 1, nj + 1)).
+    function cb_result_grid(r, i, block, patch, ni, nj, vertices, xy) bind(C, name="cb_result_grid") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: r
+      integer(c_int32_t), value :: i
+      integer(c_int32_t), intent(inout) :: block, patch, ni, nj
+      type(c_ptr), intent(inout) :: vertices, xy
+      integer(c_int32_t) :: status
+    end function cb_result_grid
+    function cb_result_plot3d(r, text, length) bind(C, name="cb_result_plot3d") result(status)
+      import :: c_ptr, c_size_t, c_int32_t
+      type(c_ptr), value :: r
+      type(c_ptr), intent(inout) :: text
+      integer(c_size_t), intent(inout) :: length
+      integer(c_int32_t) :: status
+    end function cb_result_plot3d
+    function cb_result_connectivity(r, text, length) bind(C, name="cb_result_connectivity") result(status)
+      import :: c_ptr, c_size_t, c_int32_t
+      type(c_ptr), value :: r
+      type(c_ptr), intent(inout) :: text
+      integer(c_size_t), intent(inout) :: length
+      integer(c_int32_t) :: status
+    end function cb_result_connectivity
   end interface
 
   ! The C library's strlen, to read NUL-terminated messages of any length.
@@ -693,6 +748,8 @@ module crossblock
   public :: cbf_result_layout_counts, cbf_result_layout_node, cbf_result_layout_arc, cbf_result_block, &
             cbf_result_block_side
   public :: cbf_result_divisions_summary, cbf_result_segment_divisions, cbf_result_block_divisions
+  public :: cbf_result_mesh_summary, cbf_result_quad_mesh, cbf_result_grid, cbf_result_plot3d, &
+            cbf_result_connectivity
 
   ! Geometry text as one string (lines separated by new_line('a')) or as an array of lines
   ! (each trimmed; a fixed-length character array read from a namelist or a file works).
@@ -1204,8 +1261,8 @@ contains
   ! -------------------------------------------------------------------------- results --
 
   ! Runs the pipeline on geom up to options%until (options from cbf_options_init; absent:
-  ! the defaults, until = CB_STAGE_MESH). until, if given, overrides options%until. A stage
-  ! this version does not implement yet fails with CB_ERR_NOT_IMPLEMENTED and no result.
+  ! the defaults, until = CB_STAGE_MESH: every stage, the quad mesh last). until, if given,
+  ! overrides options%until. A stage that fails (CB_ERR_STAGE, ...) gives no result.
   subroutine cbf_decompose(ctx, geom, res, options, until, ierr)
     type(cbf_context), intent(in) :: ctx
     type(cbf_geometry), intent(in) :: geom
@@ -1261,7 +1318,8 @@ contains
     call finish(status, res%ctx, "cbf_result_report", ierr, res%ptr)
   end function cbf_result_report
 
-  ! An SVG picture of the last stage completed; "" on failure.
+  ! An SVG picture of the last stage completed (from CB_STAGE_MESH on the quad mesh); "" on
+  ! failure.
   function cbf_result_svg(res, ierr) result(svg)
     type(cbf_result), intent(in) :: res
     integer, intent(out), optional :: ierr
@@ -1278,7 +1336,8 @@ contains
   end function cbf_result_svg
 
   ! The mesh of the last stage as a Gmsh MSH 4.1 file's text (from CB_STAGE_TRIANGULATE on;
-  ! CB_ERR_USAGE before); "" on failure.
+  ! CB_ERR_USAGE before): the triangles, and from CB_STAGE_MESH on the quad mesh (node tag
+  ! v for vertex number v of cbf_result_quad_mesh); "" on failure.
   function cbf_result_msh(res, ierr) result(text)
     type(cbf_result), intent(in) :: res
     integer, intent(out), optional :: ierr
@@ -1294,7 +1353,8 @@ contains
     call finish(status, res%ctx, "cbf_result_msh", ierr, res%ptr)
   end function cbf_result_msh
 
-  ! The same as a legacy VTK file's text.
+  ! The same as a legacy VTK file's text (the layout's arcs and nodes from CB_STAGE_LAYOUT on,
+  ! the quads from CB_STAGE_MESH on; see crossblock.h).
   function cbf_result_vtk(res, ierr) result(text)
     type(cbf_result), intent(in) :: res
     integer, intent(out), optional :: ierr
@@ -1681,5 +1741,171 @@ contains
     if (present(transition)) transition = t /= 0
     call finish(status, res%ctx, "cbf_result_block_divisions", ierr, res%ptr)
   end subroutine cbf_result_block_divisions
+
+  ! ---------------------------------------------------------------- the quad mesh --
+  ! From CB_STAGE_MESH on (CB_ERR_USAGE before): a structured grid per grid block, six per
+  ! transition block, none for a block collapsed to a line, conforming across the blocks and
+  ! smoothed. Every number taken or given is 1-BASED (C's 0-based index + 1).
+
+  ! How many vertices, quads and structured grids the mesh has, its irregular vertices
+  ! (interior vertices of valence other than 4), and the least and mean scaled Jacobian of its
+  ! quads (1 for a rectangle, > 0 for every quad). On failure the counts are 0 and the
+  ! Jacobians 0.
+  subroutine cbf_result_mesh_summary(res, n_vertices, n_quads, n_grids, irregular_vertices, &
+                                     min_scaled_jacobian, mean_scaled_jacobian, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: n_vertices, n_quads, n_grids, irregular_vertices
+    real(c_double), intent(out), optional :: min_scaled_jacobian, mean_scaled_jacobian
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: nv, nq, ng, ni, status
+    real(c_double) :: least, mean
+    nv = 0
+    nq = 0
+    ng = 0
+    ni = 0
+    least = 0
+    mean = 0
+    status = cb_result_mesh_summary(res%ptr, nv, nq, ng, ni, least, mean)
+    if (present(n_vertices)) n_vertices = int(nv)
+    if (present(n_quads)) n_quads = int(nq)
+    if (present(n_grids)) n_grids = int(ng)
+    if (present(irregular_vertices)) irregular_vertices = int(ni)
+    if (present(min_scaled_jacobian)) min_scaled_jacobian = least
+    if (present(mean_scaled_jacobian)) mean_scaled_jacobian = mean
+    call finish(status, res%ctx, "cbf_result_mesh_summary", ierr, res%ptr)
+  end subroutine cbf_result_mesh_summary
+
+  ! The quad mesh, copied:
+  !   xy(2, n_vertices): vertex v at xy(:, v);
+  !   quads(4, n_quads): the 1-BASED vertex numbers (columns of xy) of each quad,
+  !     counter-clockwise;
+  !   quad_block(n_quads): the 1-BASED block number (cbf_result_block) of each quad.
+  ! On failure all are allocated empty.
+  subroutine cbf_result_quad_mesh(res, xy, quads, quad_block, ierr)
+    type(cbf_result), intent(in) :: res
+    real(c_double), allocatable, intent(out), optional :: xy(:, :)
+    integer, allocatable, intent(out), optional :: quads(:, :)
+    integer, allocatable, intent(out), optional :: quad_block(:)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: pxy, pq, pb
+    integer(c_int32_t) :: nv, nq, status
+    integer(c_int32_t), pointer :: view(:)
+    pxy = c_null_ptr
+    pq = c_null_ptr
+    pb = c_null_ptr
+    nv = 0
+    nq = 0
+    status = cb_result_quad_mesh(res%ptr, pxy, nv, pq, pb, nq)
+    if (status /= CB_OK) then
+      nv = 0
+      nq = 0
+    end if
+    if (present(xy)) call copy_points(pxy, nv, xy)
+    if (present(quads)) call copy_indices(pq, 4, nq, quads, index_plain)
+    if (present(quad_block)) then
+      if (.not. c_associated(pb)) nq = 0
+      allocate(quad_block(nq))
+      if (nq > 0) then
+        call c_f_pointer(pb, view, [int(nq)])
+        quad_block(:) = int(view(:)) + 1
+      end if
+    end if
+    call finish(status, res%ctx, "cbf_result_quad_mesh", ierr, res%ptr)
+  end subroutine cbf_result_quad_mesh
+
+  ! Grid number i (1-BASED, 1 to n_grids; PLOT3D block i): the block it meshes (1-BASED), its
+  ! patch (1 for a grid block, 1 to 6 for the patches of a transition block), ni x nj quads,
+  ! and its (ni + 1) x (nj + 1) points, copied: vertices(i, j) the 1-BASED mesh vertex number
+  ! (a column of cbf_result_quad_mesh's xy) and xy(:, i, j) its x and y, where (i, j), from
+  ! (1, 1) to (ni + 1, nj + 1), is C's point (i - 1, j - 1). In a grid block ni is n_sides(1)
+  ! and nj n_sides(2) (cbf_result_block_divisions): (i, 1) runs along side 1 from corners(1),
+  ! (1, j) along side 4 backwards, from corners(1) to corners(4). On failure block = patch =
+  ! 0, ni = nj = 0 and the arrays are allocated empty.
+  subroutine cbf_result_grid(res, i, block, patch, ni, nj, vertices, xy, ierr)
+    type(cbf_result), intent(in) :: res
+    integer, intent(in) :: i
+    integer, intent(out), optional :: block, patch, ni, nj
+    integer, allocatable, intent(out), optional :: vertices(:, :)
+    real(c_double), allocatable, intent(out), optional :: xy(:, :, :)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: pv, pxy
+    integer(c_int32_t) :: b, p, cni, cnj, status
+    integer(c_int32_t), pointer :: view_v(:, :)
+    real(c_double), pointer :: view_xy(:, :, :)
+    integer :: rows, columns
+    pv = c_null_ptr
+    pxy = c_null_ptr
+    b = -1
+    p = -1
+    cni = -1
+    cnj = -1
+    status = cb_result_grid(res%ptr, int(i - 1, c_int32_t), b, p, cni, cnj, pv, pxy)
+    if (status /= CB_OK) then
+      cni = -1
+      cnj = -1
+    end if
+    if (present(block)) block = int(b) + 1
+    if (present(patch)) patch = int(p) + 1
+    if (present(ni)) ni = max(int(cni), 0)
+    if (present(nj)) nj = max(int(cnj), 0)
+    ! The points: (ni + 1, nj + 1), or none on failure.
+    rows = int(cni) + 1
+    columns = int(cnj) + 1
+    if (present(vertices)) then
+      if (c_associated(pv) .and. rows > 0 .and. columns > 0) then
+        call c_f_pointer(pv, view_v, [rows, columns])
+        allocate(vertices(rows, columns))
+        vertices(:, :) = int(view_v(:, :)) + 1
+      else
+        allocate(vertices(0, 0))
+      end if
+    end if
+    if (present(xy)) then
+      if (c_associated(pxy) .and. rows > 0 .and. columns > 0) then
+        call c_f_pointer(pxy, view_xy, [2, rows, columns])
+        allocate(xy(2, rows, columns))
+        xy(:, :, :) = view_xy(:, :, :)
+      else
+        allocate(xy(2, 0, 0))
+      end if
+    end if
+    call finish(status, res%ctx, "cbf_result_grid", ierr, res%ptr)
+  end subroutine cbf_result_grid
+
+  ! The structured grids as a formatted 2-D PLOT3D multiblock file's text (whole, no iblank):
+  ! the number of grids, "ni+1 nj+1" per grid, then per grid all its x then all its y, i
+  ! fastest; PLOT3D block g is grid g of cbf_result_grid. "" on failure.
+  function cbf_result_plot3d(res, ierr) result(text)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: ierr
+    character(len=:), allocatable :: text
+    type(c_ptr) :: p
+    integer(c_size_t) :: n
+    integer(c_int32_t) :: status
+    p = c_null_ptr
+    n = 0
+    status = cb_result_plot3d(res%ptr, p, n)
+    if (status /= CB_OK) p = c_null_ptr
+    text = from_c(p, n)
+    call finish(status, res%ctx, "cbf_result_plot3d", ierr, res%ptr)
+  end function cbf_result_plot3d
+
+  ! The block connectivity beside the PLOT3D file, as text (format in the README): for every
+  ! side of every grid its runs of edges, each shared with a run of another grid's side or
+  ! on a boundary loop; grid, side and point numbers 1-based as PLOT3D's. "" on failure.
+  function cbf_result_connectivity(res, ierr) result(text)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: ierr
+    character(len=:), allocatable :: text
+    type(c_ptr) :: p
+    integer(c_size_t) :: n
+    integer(c_int32_t) :: status
+    p = c_null_ptr
+    n = 0
+    status = cb_result_connectivity(res%ptr, p, n)
+    if (status /= CB_OK) p = c_null_ptr
+    text = from_c(p, n)
+    call finish(status, res%ctx, "cbf_result_connectivity", ierr, res%ptr)
+  end function cbf_result_connectivity
 
 end module crossblock

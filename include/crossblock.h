@@ -184,6 +184,8 @@ typedef struct cb_options {
                                     divisions found (CB_DIVISIONS_FEASIBLE), or CB_ERR_STAGE if
                                     it came before any */
     double max_division_seconds; /* > 0: wall-clock limit of that search, likewise; default 0, none */
+    int32_t mesh_smoothing_sweeps; /* >= 0: at most this many smoothing sweeps of the quad mesh;
+                                      0 keeps the transfinite grids as they are; default 20 */
 } cb_options;
 
 /*
@@ -305,14 +307,13 @@ typedef struct cb_result cb_result;
 /*
  * Runs the pipeline on g (validating it first if needed) up to options->until, and
  * gives the result in *out. options may be NULL (defaults). g must belong to ctx.
- * Stages not implemented in this version fail with CB_ERR_NOT_IMPLEMENTED and no
- * result, before any work; in this version that is CB_STAGE_MESH (the default until):
- * stop at CB_STAGE_DIVISIONS. Options out of range (max_division_nodes < 1,
- * max_division_seconds < 0 or NaN, ...) are CB_ERR_USAGE, also before any work.
- * Errors: as cb_geometry_validate, plus CB_ERR_NOT_IMPLEMENTED, CB_ERR_STAGE (e.g. the
- * layout stage found a block that is not a topological quad, or no division numbers
- * satisfy a chain of blocks even with transition blocks, or none was found before the
- * division search's limit: the message names a point inside a block), CB_ERR_CANCELLED,
+ * Options out of range (max_division_nodes < 1, max_division_seconds < 0 or NaN,
+ * mesh_smoothing_sweeps < 0, ...) are CB_ERR_USAGE, before any work.
+ * Errors: as cb_geometry_validate, plus CB_ERR_STAGE (e.g. the layout stage found a block
+ * that is not a topological quad, or no division numbers satisfy a chain of blocks even
+ * with transition blocks, or none was found before the division search's limit, or the
+ * mesh kept an inverted quad, which is never output: the message names a point inside a
+ * block), CB_ERR_CANCELLED,
  * CB_ERR_LIMIT, and CB_ERR_INTERNAL for a bug (a cross-field that fails its Poincare-Hopf
  * check is one).
  */
@@ -343,7 +344,9 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length);
  * white circles. After CB_STAGE_DIVISIONS the same, and at the middle of each arc a
  * <text> label "(target, n)" (the target with one decimal, as in the paper's Fig. 22);
  * arcs with n = 0 dashed; each transition block outlined thick and hatched, the group of
- * them titled with their indices.
+ * them titled with their indices. After CB_STAGE_MESH the quad mesh instead: each quad a
+ * polygon filled in its block's colour, the block boundaries darker than the quad edges,
+ * loops and features black, irregular vertices as dots (3-valent blue, 5-valent red).
  */
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
 
@@ -362,7 +365,14 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
  * data "arc_kind" (CB_ARC_*) and "arc_ref", both -1 on node cells, and "node_kind"
  * (CB_NODE_*), -1 on arc cells. From CB_STAGE_DIVISIONS on it also has the cell data
  * "divisions" (int: the arc's n) and "target" (double: its target), both -1 on node cells.
- * The MSH file stays the triangles.
+ * The MSH file stays the triangles until CB_STAGE_MESH.
+ * From CB_STAGE_MESH on both are the quad mesh (cb_result_quad_mesh), z = 0: the MSH file
+ * has every vertex once (node tag v + 1 for vertex v), a surface entity per block with quads
+ * (physical group "block_<b>") holding them as type 3 elements, and a curve entity per loop
+ * and feature (physical groups "loop_<i>", "feature_<j>") holding the mesh edges along it
+ * as type 1 elements; the VTK file has the quads as VTK_QUAD cells (type 9) in quad order,
+ * cell data "block", "grid" (cb_result_grid index) and "scaled_jacobian", and point data
+ * "vertex_kind" (0 interior, 1 on a loop or feature, 2 fixed).
  */
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length);
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length);
@@ -497,6 +507,49 @@ cb_status cb_result_divisions_summary(const cb_result* r, int32_t* status, doubl
 cb_status cb_result_segment_divisions(const cb_result* r, int32_t arc, double* target, int32_t* rounded,
                                       int32_t* n);
 cb_status cb_result_block_divisions(const cb_result* r, int32_t block, int32_t n_sides[4], int32_t* transition);
+
+/*
+ * The block-structured quad mesh (from CB_STAGE_MESH on; CB_ERR_USAGE before): each segment
+ * cut into its n intervals at equal metric length, shared by the blocks on both sides (so
+ * the mesh conforms across block interfaces and T-junctions); a structured grid per block by
+ * transfinite interpolation, six per transition block (patches round its 3-5 pair), none
+ * for a block collapsed to a line; then smoothed across the interfaces, loop and feature
+ * vertices sliding along them, layout nodes on them fixed. No quad is inverted. Any out
+ * pointer may be NULL; on failure the outs are left unchanged. Indices are 0-based; an
+ * index out of range is CB_ERR_USAGE.
+ *   mesh_summary: the vertices, quads and structured grids; the irregular vertices
+ *     (interior vertices of valence other than 4); the least and the mean scaled Jacobian
+ *     of the quads (a quad's is its least corner's: the cross product of the corner's two
+ *     edges over the product of their lengths; 1 for a rectangle, > 0 for every quad).
+ *   quad_mesh: xy, n_vertices x 2 doubles; quads, n_quads x 4 vertex indices,
+ *     counter-clockwise; quad_block, n_quads block indices (cb_result_block).
+ *   grid i: the block it meshes; patch, 0 for a grid block and 0..5 for the patches of a
+ *     transition block; ni x nj quads, so (ni + 1) x (nj + 1) points, point (i, j) at
+ *     index j * (ni + 1) + i of vertices (mesh vertex indices) and of xy (their
+ *     coordinates, 2 doubles each). In a grid block (patch 0, cb_result_block_divisions
+ *     transition 0) ni is n_sides[0] and nj n_sides[1]: (i, 0) runs along side 0 from
+ *     corners[0], (0, j) along side 3 backwards, from corners[0] to corners[3].
+ */
+cb_status cb_result_mesh_summary(const cb_result* r, int32_t* n_vertices, int32_t* n_quads, int32_t* n_grids,
+                                 int32_t* irregular_vertices, double* min_scaled_jacobian,
+                                 double* mean_scaled_jacobian);
+cb_status cb_result_quad_mesh(const cb_result* r, const double** xy, int32_t* n_vertices, const int32_t** quads,
+                              const int32_t** quad_block, int32_t* n_quads);
+cb_status cb_result_grid(const cb_result* r, int32_t i, int32_t* block, int32_t* patch, int32_t* ni, int32_t* nj,
+                         const int32_t** vertices, const double** xy);
+
+/*
+ * The structured grids as files a structured CFD code reads, NUL-terminated text in the
+ * arena (from CB_STAGE_MESH on; CB_ERR_USAGE before):
+ *   plot3d: PLOT3D multiblock grid, whole (no iblank), formatted, 2D: the number of grids,
+ *     then "ni+1 nj+1" per grid, then per grid all its x then all its y, i fastest. PLOT3D
+ *     block g (1-based) is cb_result_grid g - 1.
+ *   connectivity: for every side of every grid, its runs of edges, each shared with a run
+ *     of another grid's side (grid, side, 1-based index ranges, orientation) or on a
+ *     boundary loop (and whether on a feature); the format is in docs/connectivity.md.
+ */
+cb_status cb_result_plot3d(cb_result* r, const char** text, size_t* length);
+cb_status cb_result_connectivity(cb_result* r, const char** text, size_t* length);
 
 #ifdef __cplusplus
 }

@@ -1,6 +1,7 @@
 // The C ABI of crossblock.h: the only file that sees cb_* types. Every exception stops here.
 #include "crossblock.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -19,12 +20,15 @@
 #include "geometry/parse.hpp"
 #include "geometry/metric.hpp"
 #include "io/mesh_files.hpp"
+#include "io/quad_files.hpp"
 #include "io/report.hpp"
 #include "io/svg.hpp"
 #include "layout/layout.hpp"
 #include "layout/layout_stage.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/triangulate.hpp"
+#include "quad/mesh_stage.hpp"
+#include "quad/sound_collapses.hpp"
 
 using namespace crossblock;
 
@@ -90,6 +94,9 @@ struct cb_result {
     double layout_ms = 0;
     Divisions* divisions = nullptr;           // from CB_STAGE_DIVISIONS on
     double divisions_ms = 0;
+    QuadMesh* quads = nullptr;                // from CB_STAGE_MESH on
+    const double* grid_xy = nullptr;          // 2 doubles per quads->grid_vertices entry
+    double mesh_ms = 0;
 };
 
 namespace {
@@ -282,6 +289,7 @@ cb_status cb_context_error_location(const cb_context* ctx, int32_t* line, int32_
 cb_status cb_options_init(cb_options* options, size_t struct_size) {
     if (!options || struct_size < sizeof(size_t)) return CB_ERR_USAGE;
     cb_options defaults;
+    std::memset(&defaults, 0, sizeof defaults);  // the padding too, so a copy compares equal
     defaults.struct_size = struct_size < sizeof(cb_options) ? struct_size : sizeof(cb_options);
     defaults.until = CB_STAGE_MESH;
     defaults.smooth_iterations = 3;
@@ -295,6 +303,7 @@ cb_status cb_options_init(cb_options* options, size_t struct_size) {
     DivisionOptions division_defaults;
     defaults.max_division_nodes = division_defaults.max_nodes;
     defaults.max_division_seconds = division_defaults.max_seconds;
+    defaults.mesh_smoothing_sweeps = MeshOptions{}.smoothing_sweeps;
     // A caller compiled against a shorter struct gets only what it knows of.
     std::memcpy(options, &defaults, defaults.struct_size);
     return CB_OK;
@@ -631,6 +640,35 @@ void divisions_stage(cb_result& r, const cb_options& o) {
         throw Failure(Status::cancelled, {}, "cancelled by the progress callback after divisions");
 }
 
+// The block-structured quad mesh on the divisions. A mesh that keeps an inverted quad is a
+// Failure(Status::stage), never a result.
+void mesh_stage(cb_result& r, const cb_options& o) {
+    Clock::time_point start = Clock::now();
+    Metric metric(r.geometry->domain, o.size);
+    MeshOptions m;
+    m.smoothing_sweeps = o.mesh_smoothing_sweeps;
+    void* p = r.ctx->arena.allocate(sizeof(QuadMesh), alignof(QuadMesh));
+    DivisionOptions d;
+    d.max_nodes = o.max_division_nodes;
+    d.max_seconds = o.max_division_seconds;
+    // The divisions may be solved again here, without the collapses the mesh cannot lay flat.
+    r.quads = new (p) QuadMesh(
+        mesh_with_sound_collapses(r.geometry->domain, *r.layout, metric, d, m, *r.divisions, &r.ctx->arena));
+    // The grids' coordinates, so that a caller reads a grid as one array.
+    const std::size_t n = r.quads->grid_vertices.size();
+    double* xy = static_cast<double*>(r.ctx->arena.allocate(std::max<std::size_t>(n, 1) * 2 * sizeof(double), alignof(double)));
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 v = r.quads->vertices[std::size_t(r.quads->grid_vertices[k])];
+        xy[2 * k] = v.x;
+        xy[2 * k + 1] = v.y;
+    }
+    r.grid_xy = xy;
+    r.stage = CB_STAGE_MESH;
+    r.mesh_ms = ms_since(start);
+    if (!progress(o, CB_STAGE_MESH, 1.0))
+        throw Failure(Status::cancelled, {}, "cancelled by the progress callback after mesh");
+}
+
 }  // namespace
 
 cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* options, cb_result** out) {
@@ -649,6 +687,8 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         return usage(ctx, "cb_decompose: options->max_division_nodes must be >= 1");
     if (!(o.max_division_seconds >= 0))
         return usage(ctx, "cb_decompose: options->max_division_seconds must be >= 0 (0: no limit)");
+    if (o.mesh_smoothing_sweeps < 0)
+        return usage(ctx, "cb_decompose: options->mesh_smoothing_sweeps must be >= 0");
     Clock::time_point start = Clock::now();
     cb_result* r = nullptr;
     cb_status s = guarded(ctx, [&] {
@@ -663,19 +703,11 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         run->target_size = o.size > 0 ? o.size : d.target_size;
         run->w1 = o.w1 >= 0 ? o.w1 : d.w1;
         run->w2 = o.w2 >= 0 ? o.w2 : d.w2;
-        // Refused before any work: the stages up to the divisions would run only to be dropped.
-        if (o.until > CB_STAGE_DIVISIONS) {
-            char message[Failure::kMessageCapacity];
-            std::snprintf(message, sizeof message,
-                          "the %s stage is not implemented in crossblock %s (stop at the "
-                          "divisions stage: until = CB_STAGE_DIVISIONS, or --until divisions)",
-                          kStageNames[CB_STAGE_MESH], kVersionString);
-            throw Failure(Status::not_implemented, {}, message);
-        }
         if (o.until >= CB_STAGE_TRIANGULATE) triangulate_stage(*run, o);
         if (o.until >= CB_STAGE_FIELD) field_stage(*run, o);
         if (o.until >= CB_STAGE_LAYOUT) layout_stage(*run, o);
         if (o.until >= CB_STAGE_DIVISIONS) divisions_stage(*run, o);
+        if (o.until >= CB_STAGE_MESH) mesh_stage(*run, o);
         run->total_ms = d.parse_ms + ms_since(start);
         r = run;
     });
@@ -716,6 +748,8 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
         run.layout_ms = r->layout_ms;
         run.divisions = r->divisions;
         run.divisions_ms = r->divisions_ms;
+        run.quads = r->quads;
+        run.mesh_ms = r->mesh_ms;
         write_report(run, out);
     });
 }
@@ -723,7 +757,9 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
     return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
-        if (r->layout)
+        if (r->quads)
+            write_quadmesh_svg(r->geometry->domain, *r->layout, *r->quads, out);
+        else if (r->layout)
             write_layout_svg(r->geometry->domain, *r->trimesh, *r->field, *r->layout, r->divisions, out);
         else if (r->field)
             write_field_svg(r->geometry->domain, *r->trimesh, *r->field, out);
@@ -753,6 +789,10 @@ cb_status mesh_file(cb_result* r, const char** text, size_t* length, const char*
 }  // namespace
 
 cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
+    if (r && r->quads)
+        return render(r->ctx, msh, length, "cb_result_msh: msh is NULL", [&](std::pmr::string& out) {
+            write_quadmesh_msh(r->geometry->domain, *r->layout, *r->quads, out);
+        });
     // The triangles only: a CFD code reads the mesh, the field is for looking at (VTK).
     return mesh_file(r, msh, length, "cb_result_msh",
                      [](const Domain& d, const TriMesh& m, const CrossField*, std::pmr::string& out) {
@@ -761,6 +801,9 @@ cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
 }
 
 cb_status cb_result_vtk(cb_result* r, const char** vtk, size_t* length) {
+    if (r && r->quads)
+        return render(r->ctx, vtk, length, "cb_result_vtk: vtk is NULL",
+                      [&](std::pmr::string& out) { write_quadmesh_vtk(*r->quads, out); });
     // At the layout stage the picture a viewer wants is the layout's arcs and nodes.
     if (r && r->layout)
         return render(r->ctx, vtk, length, "cb_result_vtk: vtk is NULL", [&](std::pmr::string& out) {
@@ -825,6 +868,10 @@ const Layout* layout_of(const cb_result* r, const char* what, cb_status* status)
 
 const Divisions* divisions_of(const cb_result* r, const char* what, cb_status* status) {
     return part_of(r, &cb_result::divisions, what, "divisions before the divisions stage", status);
+}
+
+const QuadMesh* quads_of(const cb_result* r, const char* what, cb_status* status) {
+    return part_of(r, &cb_result::quads, what, "quad mesh before the mesh stage", status);
 }
 
 // whole is what holds the things: the "field" (singularities, corners) or the "layout" (nodes, ...).
@@ -1025,4 +1072,76 @@ cb_status cb_result_block_divisions(const cb_result* r, int32_t block, int32_t n
         }
     if (transition) *transition = d->transition[std::size_t(block)] ? 1 : 0;
     return CB_OK;
+}
+
+cb_status cb_result_mesh_summary(const cb_result* r, int32_t* n_vertices, int32_t* n_quads, int32_t* n_grids,
+                                 int32_t* irregular_vertices, double* min_scaled_jacobian,
+                                 double* mean_scaled_jacobian) {
+    cb_status s = CB_OK;
+    const QuadMesh* m = quads_of(r, "cb_result_mesh_summary", &s);
+    if (!m) return s;
+    clear_error(r->ctx);
+    if (n_vertices) *n_vertices = int32_t(m->vertices.size());
+    if (n_quads) *n_quads = m->quad_count();
+    if (n_grids) *n_grids = int32_t(m->grids.size());
+    if (irregular_vertices) *irregular_vertices = m->quality.irregular_vertices;
+    if (min_scaled_jacobian) *min_scaled_jacobian = m->quality.min_scaled_jacobian;
+    if (mean_scaled_jacobian) *mean_scaled_jacobian = m->quality.mean_scaled_jacobian;
+    return CB_OK;
+}
+
+cb_status cb_result_quad_mesh(const cb_result* r, const double** xy, int32_t* n_vertices, const int32_t** quads,
+                              const int32_t** quad_block, int32_t* n_quads) {
+    cb_status s = CB_OK;
+    const QuadMesh* m = quads_of(r, "cb_result_quad_mesh", &s);
+    if (!m) return s;
+    clear_error(r->ctx);
+    if (xy) *xy = reinterpret_cast<const double*>(m->vertices.data());
+    if (n_vertices) *n_vertices = int32_t(m->vertices.size());
+    if (quads) *quads = m->quads.data();
+    if (quad_block) *quad_block = m->quad_block.data();
+    if (n_quads) *n_quads = m->quad_count();
+    return CB_OK;
+}
+
+cb_status cb_result_grid(const cb_result* r, int32_t i, int32_t* block, int32_t* patch, int32_t* ni, int32_t* nj,
+                         const int32_t** vertices, const double** xy) {
+    cb_status s = CB_OK;
+    const QuadMesh* m = quads_of(r, "cb_result_grid", &s);
+    if (!m) return s;
+    if (i < 0 || std::size_t(i) >= m->grids.size())
+        return index_error(r, "cb_result_grid", i, m->grids.size(), "grids", "quad mesh");
+    clear_error(r->ctx);
+    const StructuredGrid& g = m->grids[std::size_t(i)];
+    if (block) *block = g.block;
+    if (patch) *patch = g.patch;
+    if (ni) *ni = g.ni;
+    if (nj) *nj = g.nj;
+    if (vertices) *vertices = m->grid_vertices.data() + g.first;
+    if (xy) *xy = r->grid_xy + 2 * std::size_t(g.first);
+    return CB_OK;
+}
+
+namespace {
+
+// The structured-grid files need the quad mesh.
+template <class Write>
+cb_status grid_file(cb_result* r, const char** text, size_t* length, const char* what, Write&& write) {
+    cb_status s = CB_OK;
+    if (text) *text = nullptr;
+    const QuadMesh* m = quads_of(r, what, &s);
+    if (!m) return s;
+    return render(r->ctx, text, length, what, [&](std::pmr::string& out) { write(*m, out); });
+}
+
+}  // namespace
+
+cb_status cb_result_plot3d(cb_result* r, const char** text, size_t* length) {
+    return grid_file(r, text, length, "cb_result_plot3d",
+                     [](const QuadMesh& m, std::pmr::string& out) { write_plot3d(m, out); });
+}
+
+cb_status cb_result_connectivity(cb_result* r, const char** text, size_t* length) {
+    return grid_file(r, text, length, "cb_result_connectivity",
+                     [&](const QuadMesh& m, std::pmr::string& out) { write_connectivity(*r->layout, m, out); });
 }

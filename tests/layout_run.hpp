@@ -13,6 +13,7 @@
 #include "geometry/metric.hpp"
 #include "layout/layout_stage.hpp"
 #include "mesh/triangulate.hpp"
+#include "quad/sound_collapses.hpp"
 #include "read_domain.hpp"
 
 namespace cbtest {
@@ -60,6 +61,22 @@ struct DivisionsRun : LayoutRun {
             divisions.emplace(crossblock::compute_divisions(*layout, *metric, options, &arena));
         } catch (const crossblock::Failure& f) {
             stage = "divisions";
+            error = f.message();
+        }
+    }
+};
+
+// The same, then the quad mesh on the divisions; `stage` is "mesh" when the mesh failed.
+struct MeshRun : DivisionsRun {
+    std::optional<crossblock::QuadMesh> quads;
+
+    explicit MeshRun(const std::string& text, const crossblock::MeshOptions& options = {}) : DivisionsRun(text) {
+        if (!error.empty()) return;
+        try {
+            quads.emplace(crossblock::mesh_with_sound_collapses(domain, *layout, *metric, crossblock::DivisionOptions{},
+                                                                 options, *divisions, &arena));
+        } catch (const crossblock::Failure& f) {
+            stage = "mesh";
             error = f.message();
         }
     }

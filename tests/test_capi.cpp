@@ -566,6 +566,12 @@ TEST_CASE("capi: NULL handles and pointers are CB_ERR_USAGE, never a crash") {
     CHECK(cb_result_report(r, nullptr, &length) == CB_ERR_USAGE);
     CHECK(cb_result_svg(nullptr, &text, &length) == CB_ERR_USAGE);
     CHECK(cb_result_svg(r, nullptr, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_mesh_summary(nullptr, &i32, &i32, &i32, &i32, &d, &d) == CB_ERR_USAGE);
+    CHECK(cb_result_quad_mesh(nullptr, &cxy, &i32, nullptr, nullptr, &i32) == CB_ERR_USAGE);
+    CHECK(cb_result_grid(nullptr, 0, &i32, &i32, &i32, &i32, nullptr, &cxy) == CB_ERR_USAGE);
+    CHECK(cb_result_plot3d(nullptr, &text, &length) == CB_ERR_USAGE);
+    CHECK(text == nullptr);  // a text asked for and not made is NULL
+    CHECK(cb_result_connectivity(nullptr, &text, &length) == CB_ERR_USAGE);
 
     // After all that the context still works.
     CHECK(cb_geometry_validate(g) == CB_OK);
@@ -911,6 +917,7 @@ TEST_CASE("capi: cb_options_init fills the struct the caller knows, and no more"
     CHECK(o.progress_user == nullptr);
     CHECK(o.max_division_nodes == 200000);
     CHECK(o.max_division_seconds == 0);
+    CHECK(o.mesh_smoothing_sweeps == 20);
 
     // Every possible struct size, older (shorter) and newer (longer) than this header's.
     constexpr std::size_t kSlack = 32;
@@ -953,6 +960,19 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
     CHECK(cb_decompose(ctx, g, &o, &r) == CB_OK);
     CHECK(r != nullptr);
 
+    // A caller built before mesh_smoothing_sweeps was appended: the garbage there (-1, which
+    // would be refused) is not read, and the mesh gets the default.
+    {
+        cb_options older;
+        REQUIRE(cb_options_init(&older, sizeof older) == CB_OK);
+        std::memset(&older.mesh_smoothing_sweeps, 0xff, sizeof older.mesh_smoothing_sweeps);
+        older.struct_size = offsetof(cb_options, mesh_smoothing_sweeps);
+        older.until = CB_STAGE_MESH;
+        CHECK(cb_decompose(ctx, g, &older, &r) == CB_OK);
+        older.struct_size = sizeof older;
+        CHECK(cb_decompose(ctx, g, &older, &r) == CB_ERR_USAGE);
+    }
+
     // The whole struct with the same garbage is refused, proving the garbage matters.
     o.struct_size = sizeof o;
     CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_USAGE);
@@ -966,7 +986,7 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
     cb_options good;
     REQUIRE(cb_options_init(&good, sizeof good) == CB_OK);
     good.until = CB_STAGE_GEOMETRY;
-    for (int k = 0; k < 10; ++k) {
+    for (int k = 0; k < 12; ++k) {
         cb_options bad = good;
         if (k == 0) bad.until = -1;
         if (k == 1) bad.until = CB_STAGE_MESH + 1;
@@ -978,12 +998,15 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
         if (k == 7) bad.max_division_nodes = std::numeric_limits<int64_t>::min();
         if (k == 8) bad.max_division_seconds = -1e-9;
         if (k == 9) bad.max_division_seconds = std::nan("");
+        if (k == 10) bad.mesh_smoothing_sweeps = -1;
+        if (k == 11) bad.mesh_smoothing_sweeps = std::numeric_limits<int32_t>::min();
         CAPTURE(k);
         CHECK(cb_decompose(ctx, g, &bad, &r) == CB_ERR_USAGE);
         CHECK_FALSE(errmsg(ctx).empty());
         // The division options are named in their messages.
         if (k == 6 || k == 7) CHECK(contains(errmsg(ctx), "max_division_nodes must be >= 1"));
         if (k == 8 || k == 9) CHECK(contains(errmsg(ctx), "max_division_seconds must be >= 0"));
+        if (k == 10 || k == 11) CHECK(contains(errmsg(ctx), "mesh_smoothing_sweeps must be >= 0"));
     }
     // The smallest legal division options pass the checks (the geometry stage ignores them).
     cb_options edge = good;
@@ -992,8 +1015,15 @@ TEST_CASE("capi: cb_decompose reads only the options the caller's struct holds")
     CHECK(cb_decompose(ctx, g, &edge, &r) == CB_OK);
     edge.max_division_seconds = std::numeric_limits<double>::infinity();
     CHECK(cb_decompose(ctx, g, &edge, &r) == CB_OK);
-    // NULL options are the defaults, which ask for the mesh: not implemented yet.
-    CHECK(cb_decompose(ctx, g, nullptr, &r) == CB_ERR_NOT_IMPLEMENTED);
+    // The smallest legal smoothing, none: the transfinite grids.
+    edge.mesh_smoothing_sweeps = 0;
+    edge.until = CB_STAGE_MESH;
+    CHECK(cb_decompose(ctx, g, &edge, &r) == CB_OK);
+    // NULL options are the defaults, which run every stage, the mesh last.
+    r = nullptr;
+    CHECK(cb_decompose(ctx, g, nullptr, &r) == CB_OK);
+    REQUIRE(r != nullptr);
+    CHECK(stage_of(r) == CB_STAGE_MESH);
 }
 
 TEST_CASE("capi: decompose until geometry gives a geometry-stage result and a well-formed report") {
@@ -1085,32 +1115,37 @@ TEST_CASE("capi: the report quotes an awkward input name correctly, and applies 
     CHECK(j.get("geometry.w2") == "50");
 }
 
-TEST_CASE("capi: the mesh stage is CB_ERR_NOT_IMPLEMENTED before any work, with no result") {
+TEST_CASE("capi: the defaults run every stage, the mesh last, each reporting its progress") {
     Context ctx;
     cb_geometry* g = parse_ok(ctx, kSquare);
     cb_options o;
     REQUIRE(cb_options_init(&o, sizeof o) == CB_OK);
     CHECK(o.until == CB_STAGE_MESH);  // the default asks for it
-    // No stage after the geometry reports progress: the refusal comes before their work.
     struct Log {
+        int32_t done[CB_STAGE_MESH + 1] = {0, 0, 0, 0, 0, 0};
         int32_t last_stage = -1;
-        static int32_t report(void* user, int32_t stage, double) {
+        bool in_order = true;
+        static int32_t report(void* user, int32_t stage, double fraction) {
             auto* l = static_cast<Log*>(user);
+            l->in_order = l->in_order && stage >= l->last_stage && stage >= 0 && stage <= CB_STAGE_MESH;
             l->last_stage = std::max(l->last_stage, stage);
+            if (fraction == 1.0 && stage >= 0 && stage <= CB_STAGE_MESH) ++l->done[stage];
             return 0;
         }
     } log;
     o.progress = &Log::report;
     o.progress_user = &log;
-    cb_result* r = reinterpret_cast<cb_result*>(&o);  // must become NULL
-    CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_NOT_IMPLEMENTED);
-    CHECK(r == nullptr);
-    CHECK(log.last_stage <= CB_STAGE_GEOMETRY);
-    std::string message = errmsg(ctx);
-    CHECK(contains(message, "not implemented"));
-    // It names the stage that does not exist, and the last one that does.
-    CHECK(contains(message, "the mesh stage is not implemented"));
-    CHECK(contains(message, "until = CB_STAGE_DIVISIONS, or --until divisions"));
+    cb_result* r = nullptr;
+    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+    REQUIRE(r != nullptr);
+    CHECK(stage_of(r) == CB_STAGE_MESH);
+    CHECK(log.in_order);
+    for (int32_t stage = CB_STAGE_GEOMETRY; stage <= CB_STAGE_MESH; ++stage) {
+        CAPTURE(stage);
+        CHECK(log.done[stage] >= 1);  // the triangulator reports its own end too
+    }
+    CHECK(log.done[CB_STAGE_MESH] == 1);
+    CHECK(errmsg(ctx).empty());
 }
 
 TEST_CASE("capi: until triangulate gives the triangulation, its views, report and files") {
@@ -1219,7 +1254,7 @@ TEST_CASE("capi: the progress callback is called, and can cancel") {
         CHECK(q.calls == k);  // it stopped there
         CHECK(contains(errmsg(ctx), "cancel"));
     }
-    // Cancelling wins over a later stage that does not exist.
+    // Cancelling at the first call stops a run to the mesh too.
     Progress q;
     q.cancel_at_call = 1;
     o.progress_user = &q;
@@ -2054,14 +2089,14 @@ TEST_CASE("capi: the SVG of a large field draws a subset of the crosses and no t
     CHECK(path_with_stroke(svg, "#d5dde6").empty());  // the faint triangles are left out
 }
 
-TEST_CASE("capi: the progress callback sees the field, layout and divisions stages, and can cancel after each") {
+TEST_CASE("capi: the progress callback sees the field, layout, divisions and mesh stages, and can cancel after each") {
     struct Case {
         int32_t stage;
         const char* name;
         const char* file;
     };
     for (const Case& c : {Case{CB_STAGE_FIELD, "field", "disk.cbg"}, Case{CB_STAGE_LAYOUT, "layout", "lshape.cbg"},
-                          Case{CB_STAGE_DIVISIONS, "divisions", "lshape.cbg"}}) {
+                          Case{CB_STAGE_DIVISIONS, "divisions", "lshape.cbg"}, Case{CB_STAGE_MESH, "mesh", "lshape.cbg"}}) {
         CAPTURE(c.name);
         Context ctx;
         cb_geometry* g = parse_ok(ctx, read_text(example_path(c.file)));
@@ -3165,4 +3200,414 @@ TEST_CASE("capi: random domains give a valid layout and divisions, or CB_ERR_STA
                      << " with transition blocks, " << collapsed << " with collapsed arcs), " << stage_failed
                      << " CB_ERR_STAGE (" << layouts_only << " of them with a valid layout)"
                      << (first_failure.empty() ? "" : "; first: " + first_failure));
+}
+
+// ==========================================================================================
+// The mesh stage (CB_STAGE_MESH): the block-structured quad mesh, read through the API.
+
+namespace {
+
+struct GridView {
+    int32_t block = -1, patch = -1, ni = 0, nj = 0;
+    std::vector<int32_t> vertices;  // (ni + 1) * (nj + 1), point (i, j) at j * (ni + 1) + i
+    std::vector<double> xy;         // twice as many
+    int32_t at(int32_t i, int32_t j) const { return vertices[std::size_t(j * (ni + 1) + i)]; }
+};
+
+// What the mesh accessors show.
+struct MeshView {
+    int32_t vertices = 0, quads = 0, grids = 0, irregular = -1;
+    double min_sj = -1, mean_sj = -1;
+    std::vector<double> xy;                 // vertices x 2
+    std::vector<int32_t> quad, quad_block;  // quads x 4, quads
+    std::vector<GridView> grid;
+};
+
+MeshView mesh_view(const cb_result* r) {
+    MeshView m;
+    REQUIRE(cb_result_mesh_summary(r, &m.vertices, &m.quads, &m.grids, &m.irregular, &m.min_sj, &m.mean_sj) == CB_OK);
+    const double* xy = nullptr;
+    const int32_t* quads = nullptr;
+    const int32_t* blocks = nullptr;
+    int32_t nv = -1, nq = -1;
+    REQUIRE(cb_result_quad_mesh(r, &xy, &nv, &quads, &blocks, &nq) == CB_OK);
+    REQUIRE(nv == m.vertices);
+    REQUIRE(nq == m.quads);
+    REQUIRE(nv > 0);
+    REQUIRE(nq > 0);
+    REQUIRE((xy && quads && blocks));
+    m.xy.assign(xy, xy + 2 * std::size_t(nv));
+    m.quad.assign(quads, quads + 4 * std::size_t(nq));
+    m.quad_block.assign(blocks, blocks + nq);
+    for (int32_t i = 0; i < m.grids; ++i) {
+        GridView g;
+        const int32_t* vertices = nullptr;
+        const double* points = nullptr;
+        REQUIRE(cb_result_grid(r, i, &g.block, &g.patch, &g.ni, &g.nj, &vertices, &points) == CB_OK);
+        REQUIRE(g.ni >= 1);
+        REQUIRE(g.nj >= 1);
+        REQUIRE((vertices && points));
+        const std::size_t n = std::size_t(g.ni + 1) * std::size_t(g.nj + 1);
+        g.vertices.assign(vertices, vertices + n);
+        g.xy.assign(points, points + 2 * n);
+        m.grid.push_back(std::move(g));
+    }
+    return m;
+}
+
+// A quad's scaled Jacobian as the header defines it: the least over its corners of the cross
+// product of the corner's two edges over the product of their lengths.
+double quad_scaled_jacobian(const MeshView& m, int32_t q) {
+    double least = 2;
+    for (int32_t k = 0; k < 4; ++k) {
+        const int32_t c = m.quad[std::size_t(4 * q + k)], next = m.quad[std::size_t(4 * q + (k + 1) % 4)],
+                      prev = m.quad[std::size_t(4 * q + (k + 3) % 4)];
+        const double ax = m.xy[2 * std::size_t(next)] - m.xy[2 * std::size_t(c)],
+                     ay = m.xy[2 * std::size_t(next) + 1] - m.xy[2 * std::size_t(c) + 1];
+        const double bx = m.xy[2 * std::size_t(prev)] - m.xy[2 * std::size_t(c)],
+                     by = m.xy[2 * std::size_t(prev) + 1] - m.xy[2 * std::size_t(c) + 1];
+        least = std::min(least, (ax * by - ay * bx) / (std::hypot(ax, ay) * std::hypot(bx, by)));
+    }
+    return least;
+}
+
+// A quad as a key: its vertices rotated to start at the least, the orientation kept.
+std::array<int32_t, 4> quad_key(const int32_t* v) {
+    int32_t s = 0;
+    for (int32_t k = 1; k < 4; ++k)
+        if (v[k] < v[s]) s = k;
+    return {v[s], v[(s + 1) % 4], v[(s + 2) % 4], v[(s + 3) % 4]};
+}
+
+// Whether p lies on a feature polyline (within tol).
+bool on_feature(const cb_geometry* g, int32_t features, double px, double py, double tol) {
+    for (int32_t f = 0; f < features; ++f) {
+        const double* xy = nullptr;
+        int32_t n = 0;
+        if (cb_geometry_feature(g, f, &xy, &n) != CB_OK) continue;
+        for (int32_t k = 0; k + 1 < n; ++k) {
+            const double ax = xy[2 * k], ay = xy[2 * k + 1], ux = xy[2 * k + 2] - ax, uy = xy[2 * k + 3] - ay;
+            const double ll = ux * ux + uy * uy;
+            double t = ll > 0 ? ((px - ax) * ux + (py - ay) * uy) / ll : 0;
+            t = std::max(0.0, std::min(1.0, t));
+            if (std::hypot(ax + t * ux - px, ay + t * uy - py) <= tol) return true;
+        }
+    }
+    return false;
+}
+
+// Everything a valid quad mesh must satisfy, as seen from the API: the first problems found.
+std::vector<std::string> mesh_problems(const cb_result* r, const LayoutView& v, const DivisionsView& d,
+                                       const MeshView& m) {
+    std::vector<std::string> p;
+    auto problem = [&](const std::string& what) {
+        if (p.size() < 8) p.push_back(what);
+    };
+    // The quads: vertices and block in range, counter-clockwise with positive area.
+    double sj_least = 2, sj_sum = 0;
+    for (int32_t q = 0; q < m.quads; ++q) {
+        bool in_range = m.quad_block[std::size_t(q)] >= 0 && m.quad_block[std::size_t(q)] < v.blocks;
+        for (int32_t k = 0; k < 4; ++k)
+            in_range = in_range && m.quad[std::size_t(4 * q + k)] >= 0 && m.quad[std::size_t(4 * q + k)] < m.vertices;
+        if (!in_range) {
+            problem("quad " + std::to_string(q) + ": a vertex or its block out of range");
+            return p;
+        }
+        double area = 0;
+        for (int32_t k = 0; k < 4; ++k) {
+            const std::size_t a = std::size_t(m.quad[std::size_t(4 * q + k)]);
+            const std::size_t b = std::size_t(m.quad[std::size_t(4 * q + (k + 1) % 4)]);
+            area += m.xy[2 * a] * m.xy[2 * b + 1] - m.xy[2 * b] * m.xy[2 * a + 1];
+        }
+        if (!(area > 0)) problem("quad " + std::to_string(q) + ": signed area " + std::to_string(area / 2));
+        const double sj = quad_scaled_jacobian(m, q);
+        sj_least = std::min(sj_least, sj);
+        sj_sum += sj;
+    }
+    if (!(m.min_sj > 0)) problem("min scaled Jacobian " + std::to_string(m.min_sj));
+    if (std::fabs(sj_least - m.min_sj) > 1e-9 || std::fabs(sj_sum / m.quads - m.mean_sj) > 1e-9)
+        problem("scaled Jacobian: the summary says min " + std::to_string(m.min_sj) + ", mean " +
+                std::to_string(m.mean_sj) + "; the quads " + std::to_string(sj_least) + ", " +
+                std::to_string(sj_sum / m.quads));
+
+    // The grids: their points mesh vertices at the quad mesh's coordinates, point (i, j) at
+    // j * (ni + 1) + i, each cell a quad of the grid's block, each quad the cell of one grid.
+    std::map<std::array<int32_t, 4>, int32_t> quad_of;
+    for (int32_t q = 0; q < m.quads; ++q) quad_of.emplace(quad_key(&m.quad[std::size_t(4 * q)]), q);
+    if (int32_t(quad_of.size()) != m.quads) problem("two quads of the same vertices");
+    std::vector<int32_t> cells(std::size_t(m.quads), 0);
+    int64_t cell_count = 0;
+    for (int32_t i = 0; i < m.grids; ++i) {
+        const GridView& g = m.grid[std::size_t(i)];
+        const std::string name = "grid " + std::to_string(i);
+        if (g.block < 0 || g.block >= v.blocks) {
+            problem(name + ": block " + std::to_string(g.block) + " out of range");
+            continue;
+        }
+        const std::array<int32_t, 4>& sides = d.sides[std::size_t(g.block)];
+        if (d.transition[std::size_t(g.block)] ? g.patch < 0 || g.patch > 5
+                                               : g.patch != 0 || g.ni != sides[0] || g.nj != sides[1])
+            problem(name + ": patch " + std::to_string(g.patch) + ", " + std::to_string(g.ni) + " x " +
+                    std::to_string(g.nj) + " in a block of sides " + std::to_string(sides[0]) + ", " +
+                    std::to_string(sides[1]));
+        bool points_ok = true;
+        for (std::size_t k = 0; k < g.vertices.size() && points_ok; ++k) {
+            const int32_t u = g.vertices[k];
+            points_ok = u >= 0 && u < m.vertices && g.xy[2 * k] == m.xy[2 * std::size_t(u)] &&
+                        g.xy[2 * k + 1] == m.xy[2 * std::size_t(u) + 1];
+        }
+        if (!points_ok) {
+            problem(name + ": a point that is not a mesh vertex at its coordinates");
+            continue;
+        }
+        for (int32_t b = 0; b < g.nj; ++b)
+            for (int32_t a = 0; a < g.ni; ++a) {
+                const int32_t c[4] = {g.at(a, b), g.at(a + 1, b), g.at(a + 1, b + 1), g.at(a, b + 1)};
+                auto it = quad_of.find(quad_key(c));
+                ++cell_count;
+                if (it == quad_of.end() || m.quad_block[std::size_t(it->second)] != g.block)
+                    problem(name + ": cell (" + std::to_string(a) + ", " + std::to_string(b) + ") is no quad of its block");
+                else
+                    ++cells[std::size_t(it->second)];
+            }
+    }
+    if (cell_count != m.quads)
+        problem("the grids have " + std::to_string(cell_count) + " cells, the mesh " + std::to_string(m.quads) + " quads");
+    if (std::count(cells.begin(), cells.end(), 1) != m.quads) problem("a quad that is not the cell of exactly one grid");
+
+    // The grid blocks' corners: the four corner points of a block's grid are its corner nodes'
+    // vertices. A node's vertex is one for all the blocks round it (nodes joined by an arc of
+    // no division share it). Where nothing collapsed, distinct nodes have distinct vertices,
+    // and a node on a loop or feature (a corner, a landing) is fixed: its vertex is exactly
+    // where the node is. (Interior nodes move with the smoothing.)
+    std::vector<int32_t> group(std::size_t(v.nodes));
+    for (int32_t k = 0; k < v.nodes; ++k) group[std::size_t(k)] = k;
+    auto find = [&](int32_t x) {
+        while (group[std::size_t(x)] != x) x = group[std::size_t(x)] = group[std::size_t(group[std::size_t(x)])];
+        return x;
+    };
+    for (int32_t e = 0; e < v.arcs; ++e)
+        if (d.n[std::size_t(e)] == 0) group[std::size_t(find(v.arc[std::size_t(e)].from))] = find(v.arc[std::size_t(e)].to);
+    std::map<int32_t, int32_t> vertex_of_group, group_of_vertex;
+    for (int32_t i = 0; i < m.grids; ++i) {
+        const GridView& g = m.grid[std::size_t(i)];
+        if (g.block < 0 || g.block >= v.blocks || g.patch != 0 || d.transition[std::size_t(g.block)]) continue;
+        const int32_t corner_vertex[4] = {g.at(0, 0), g.at(g.ni, 0), g.at(g.ni, g.nj), g.at(0, g.nj)};
+        for (int32_t c = 0; c < 4; ++c) {
+            const int32_t node = v.block[std::size_t(g.block)].corners[c], u = corner_vertex[c];
+            const std::string name = "grid " + std::to_string(i) + " corner " + std::to_string(c) + " (node " +
+                                     std::to_string(node) + ")";
+            auto at = vertex_of_group.emplace(find(node), u).first;
+            if (at->second != u) problem(name + ": vertex " + std::to_string(u) + ", another block's " + std::to_string(at->second));
+            if (d.zero_segments != 0) continue;
+            auto back = group_of_vertex.emplace(u, node).first;
+            if (back->second != node) problem(name + ": vertex " + std::to_string(u) + " is node " + std::to_string(back->second) + "'s too");
+            const int32_t kind = v.node_kind[std::size_t(node)];
+            if ((kind == CB_NODE_CORNER || kind == CB_NODE_LANDING) &&
+                (m.xy[2 * std::size_t(u)] != v.node_at[3 * std::size_t(node)] ||
+                 m.xy[2 * std::size_t(u) + 1] != v.node_at[3 * std::size_t(node) + 1]))
+                problem(name + ": a fixed node's vertex is not where the node is");
+        }
+    }
+
+    // Irregular vertices: interior (on no edge of one quad, on no feature) of valence other than
+    // 4 and not 0.
+    std::map<std::pair<int32_t, int32_t>, int32_t> edge_uses;
+    std::vector<int32_t> valence(std::size_t(m.vertices), 0);
+    for (int32_t q = 0; q < m.quads; ++q)
+        for (int32_t k = 0; k < 4; ++k) {
+            const int32_t a = m.quad[std::size_t(4 * q + k)], b = m.quad[std::size_t(4 * q + (k + 1) % 4)];
+            ++edge_uses[{std::min(a, b), std::max(a, b)}];
+            ++valence[std::size_t(a)];
+        }
+    std::vector<uint8_t> boundary(std::size_t(m.vertices), 0);
+    for (const auto& e : edge_uses)
+        if (e.second == 1) boundary[std::size_t(e.first.first)] = boundary[std::size_t(e.first.second)] = 1;
+    double extent = 0;
+    for (double c : m.xy) extent = std::max(extent, std::fabs(c));
+    const cb_geometry* geometry = nullptr;
+    int32_t features = 0;
+    if (cb_result_geometry(r, &geometry) != CB_OK || cb_geometry_counts(geometry, nullptr, &features, nullptr, nullptr) != CB_OK)
+        problem("the result's geometry");
+    int32_t irregular = 0;
+    for (int32_t u = 0; u < m.vertices; ++u) {
+        const int32_t n = valence[std::size_t(u)];
+        if (boundary[std::size_t(u)] || n == 0 || n == 4) continue;
+        if (!on_feature(geometry, features, m.xy[2 * std::size_t(u)], m.xy[2 * std::size_t(u) + 1], 1e-10 * std::max(1.0, extent)))
+            ++irregular;
+    }
+    if (irregular != m.irregular)
+        problem("irregular vertices: the summary says " + std::to_string(m.irregular) + ", the quads " + std::to_string(irregular));
+    return p;
+}
+
+// The report's "mesh" object agrees with the summary, and the mesh stage is timed.
+void check_mesh_report(cb_result* r, const MeshView& m) {
+    Json j = report_json(r);
+    CHECK(j.has("mesh{}"));
+    for (const char* key : {"mesh.quads", "mesh.vertices", "mesh.irregular_vertices", "mesh.min_scaled_jacobian",
+                            "mesh.mean_scaled_jacobian", "mesh.inverted", "timings_ms.mesh"})
+        CHECK_MESSAGE(j.has(key), key << " missing in " << j.text());
+    CHECK(j.get("mesh.quads") == std::to_string(m.quads));
+    CHECK(j.get("mesh.vertices") == std::to_string(m.vertices));
+    CHECK(j.get("mesh.irregular_vertices") == std::to_string(m.irregular));
+    CHECK(j.get("mesh.inverted") == "0");  // an inverted quad is never output
+    const double least = std::strtod(j.get("mesh.min_scaled_jacobian").c_str(), nullptr);
+    const double mean = std::strtod(j.get("mesh.mean_scaled_jacobian").c_str(), nullptr);
+    CHECK(std::fabs(least - m.min_sj) <= 1e-12 * std::max(1.0, std::fabs(m.min_sj)));
+    CHECK(std::fabs(mean - m.mean_sj) <= 1e-12 * std::max(1.0, std::fabs(m.mean_sj)));
+    CHECK(std::strtod(j.get("timings_ms.mesh").c_str(), nullptr) >= 0);
+}
+
+MeshView valid_mesh(cb_result* r, const LayoutView& v, const DivisionsView& d) {
+    MeshView m = mesh_view(r);
+    std::vector<std::string> problems = mesh_problems(r, v, d, m);
+    CHECK_MESSAGE(problems.empty(), joined(problems));
+    check_mesh_report(r, m);
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("capi: mesh accessors before the mesh stage are CB_ERR_USAGE and leave the outs alone") {
+    Context ctx;
+    for (int32_t until : {CB_STAGE_GEOMETRY, CB_STAGE_FIELD, CB_STAGE_DIVISIONS}) {
+        CAPTURE(until);
+        cb_geometry* g = parse_ok(ctx, kSquare);
+        cb_options o = options_until(until);
+        cb_result* r = nullptr;
+        REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
+        int32_t i32 = 99, block = 99;
+        double d = 99;
+        const double* xy = nullptr;
+        const int32_t* vertices = nullptr;
+        CHECK(cb_result_mesh_summary(r, &i32, &i32, &i32, &i32, &d, &d) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_mesh_summary"));
+        CHECK(contains(errmsg(ctx), "mesh stage"));
+        CHECK(cb_result_quad_mesh(r, &xy, &i32, &vertices, nullptr, &i32) == CB_ERR_USAGE);
+        CHECK(cb_result_grid(r, 0, &block, &i32, &i32, &i32, &vertices, &xy) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "cb_result_grid"));
+        CHECK((i32 == 99 && block == 99 && d == 99 && xy == nullptr && vertices == nullptr));
+        const char* text = "untouched";
+        size_t length = 99;
+        CHECK(cb_result_plot3d(r, &text, &length) == CB_ERR_USAGE);
+        CHECK(text == nullptr);
+        text = "untouched";
+        CHECK(cb_result_connectivity(r, &text, &length) == CB_ERR_USAGE);
+        CHECK(text == nullptr);
+        check_report_lacks(r, "mesh");
+    }
+}
+
+TEST_CASE("capi: mesh accessors: grids out of range, NULL outs, the message cleared") {
+    Context ctx;
+    cb_result* r = decompose_example(ctx, "disk.cbg", CB_STAGE_MESH);
+    int32_t grids = -1, block = 99, patch = 99, ni = 99, nj = 99;
+    REQUIRE(cb_result_mesh_summary(r, nullptr, nullptr, &grids, nullptr, nullptr, nullptr) == CB_OK);
+    REQUIRE(grids > 0);
+    for (int32_t i : {-1, grids, std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()}) {
+        CAPTURE(i);
+        const int32_t* vertices = nullptr;
+        CHECK(cb_result_grid(r, i, &block, &patch, &ni, &nj, &vertices, nullptr) == CB_ERR_USAGE);
+        CHECK(contains(errmsg(ctx), "out of range"));
+        CHECK((block == 99 && patch == 99 && ni == 99 && nj == 99 && vertices == nullptr));
+    }
+    CHECK(cb_result_mesh_summary(r, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(errmsg(ctx).empty());
+    CHECK(cb_result_quad_mesh(r, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_grid(r, grids - 1, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr) == CB_OK);
+    CHECK(cb_result_plot3d(r, nullptr, nullptr) == CB_ERR_USAGE);
+    CHECK(cb_result_connectivity(r, nullptr, nullptr) == CB_ERR_USAGE);
+    const char* text = nullptr;
+    CHECK(cb_result_plot3d(r, &text, nullptr) == CB_OK);  // the length may be NULL
+    CHECK(text != nullptr);
+}
+
+TEST_CASE("capi: the examples' meshes: quads counter-clockwise, grids covering them once, the report agreeing") {
+    for (const char* name : kExamples) {
+        CAPTURE(std::string(name));
+        Context ctx;
+        cb_result* r = decompose_example(ctx, name, CB_STAGE_MESH);
+        LayoutView v = valid_layout(r);
+        DivisionsView d = valid_divisions(r, v);
+        MeshView m = valid_mesh(r, v, d);
+        CHECK(m.min_sj >= 0.3);  // the issue's target, met by every example
+
+        // PLOT3D: the grid count, then each grid's point counts, then the coordinates, x then y.
+        std::istringstream plot3d(text_of(cb_result_plot3d, r));
+        int32_t count = -1;
+        plot3d >> count;
+        CHECK(count == m.grids);
+        bool dims_ok = true;
+        for (const GridView& g : m.grid) {
+            int32_t a = -1, b = -1;
+            plot3d >> a >> b;
+            dims_ok = dims_ok && a == g.ni + 1 && b == g.nj + 1;
+        }
+        CHECK(dims_ok);
+        if (!m.grid.empty()) {
+            double x = 0, y = 0;
+            plot3d >> x;
+            for (int32_t k = 1; k <= (m.grid[0].ni + 1) * (m.grid[0].nj + 1); ++k) plot3d >> y;
+            CHECK(x == m.grid[0].xy[0]);  // the shortest text that reads back, exactly
+            CHECK(y == m.grid[0].xy[1]);
+        }
+        // The connectivity: its title, then the grid count.
+        std::string connectivity = text_of(cb_result_connectivity, r);
+        CHECK(starts_with(connectivity, "# crossblock block connectivity "));
+        std::size_t line = connectivity.find('\n');
+        CHECK(line != std::string::npos);
+        if (line != std::string::npos) CHECK(std::atol(connectivity.c_str() + line + 1) == m.grids);
+        // MSH, VTK and SVG are the quad mesh's from this stage on.
+        CHECK(starts_with(text_of(cb_result_msh, r), "$MeshFormat\n4.1"));
+        std::string vtk = text_of(cb_result_vtk, r);
+        CHECK(contains(vtk, "CELLS " + std::to_string(m.quads) + " " + std::to_string(5 * m.quads)));
+        CHECK(starts_with(text_of(cb_result_svg, r), "<svg"));
+    }
+}
+
+TEST_CASE("capi: random domains mesh through the API: valid quads and grids, or CB_ERR_STAGE on at most 2%") {
+    // The mesh stage refuses to output an inverted quad (CB_ERR_STAGE, an open bug on about 1%
+    // of these domains), and the layout stage fails on a few: a failure is a stage error with
+    // a message, never a fake, and stays rare.
+    // About 3.5 s; today 2 of them fail, one in the layout (domain 78) and one in the mesh (174).
+    constexpr int32_t kDomains = 200;
+    Context ctx;
+    cbtest::Rng rng(20240611);
+    int32_t ok = 0, stage_failed = 0, transitions = 0, collapsed = 0;
+    int64_t quads = 0;
+    double least = 1;
+    std::string failures;
+    for (int32_t i = 0; i < kDomains; ++i) {
+        std::string text = cbtest::render_cbg(cbtest::random_pipeline_domain(rng));
+        CAPTURE(i);
+        CAPTURE(text);
+        cb_geometry* g = parse_ok(ctx, text, "random.cbg");
+        cb_options o = options_until(CB_STAGE_MESH);
+        cb_result* r = reinterpret_cast<cb_result*>(&o);  // must become a result or NULL
+        cb_status s = cb_decompose(ctx, g, &o, &r);
+        if (s == CB_OK) {
+            ++ok;
+            REQUIRE(r != nullptr);
+            LayoutView v = valid_layout(r);
+            DivisionsView d = valid_divisions(r, v);
+            MeshView m = valid_mesh(r, v, d);
+            transitions += d.transition_blocks > 0;
+            collapsed += d.zero_segments > 0;
+            quads += m.quads;
+            least = std::min(least, m.min_sj);
+        } else {
+            CHECK_MESSAGE(s == CB_ERR_STAGE, "status " << s << ": " << errmsg(ctx));
+            CHECK(r == nullptr);
+            CHECK_FALSE(errmsg(ctx).empty());
+            ++stage_failed;
+            failures += "domain " + std::to_string(i) + ": " + errmsg(ctx) + "\n";
+        }
+        CHECK(cb_context_reset(ctx) == CB_OK);
+    }
+    MESSAGE(kDomains << " random domains until the mesh: " << ok << " meshed (" << quads << " quads, min scaled Jacobian "
+                     << least << "; " << transitions << " with transition blocks, " << collapsed
+                     << " with collapsed arcs), " << stage_failed << " CB_ERR_STAGE\n"
+                     << failures);
+    CHECK(stage_failed * 50 <= kDomains);  // at most 2%
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <memory_resource>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "geometry/metric.hpp"
 #include "layout/layout_stage.hpp"
 #include "mesh/triangulate.hpp"
+#include "quad/sound_collapses.hpp"
 #include "quad/mesh_stage.hpp"
 #include "quad/quad_smooth.hpp"
 #include "read_domain.hpp"
@@ -77,7 +79,8 @@ struct Run {
 
     void make_mesh() {
         stage = "mesh";
-        quads.emplace(crossblock::compute_quad_mesh(domain, *layout, *divisions, *metric, crossblock::MeshOptions{}, &arena));
+        quads.emplace(crossblock::mesh_with_sound_collapses(domain, *layout, *metric, crossblock::DivisionOptions{},
+                                                             crossblock::MeshOptions{}, *divisions, &arena));
         stage.clear();
     }
 };
@@ -388,118 +391,11 @@ std::string mesh_problems(const Run& r, Report* report = nullptr, bool exact_bou
     return out.str();
 }
 
-// The best scaled Jacobian the quads at a fixed vertex can have: the angle inside the domain
-// there (the quads' corners at it, summed) shared evenly among them, sin(theta / quads); above
-// 1 when that share is more than half a turn, an error. Per vertex, 2 for a movable one.
-std::vector<double> fixed_vertex_bounds(const QuadMesh& m) {
-    std::vector<double> angle(m.vertices.size(), 0), bound(m.vertices.size(), 2);
-    std::vector<int32_t> count(m.vertices.size(), 0);
-    for (int32_t q = 0; q < m.quad_count(); ++q)
-        for (int32_t k = 0; k < 4; ++k) {
-            const int32_t v = m.quads[std::size_t(4 * q + k)];
-            const Vec2 a = m.vertices[std::size_t(m.quads[std::size_t(4 * q + (k + 1) % 4)])] - m.vertices[std::size_t(v)];
-            const Vec2 b = m.vertices[std::size_t(m.quads[std::size_t(4 * q + (k + 3) % 4)])] - m.vertices[std::size_t(v)];
-            angle[std::size_t(v)] += std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
-            ++count[std::size_t(v)];
-        }
-    for (std::size_t v = 0; v < m.vertices.size(); ++v)
-        if (m.vertex_kind[v] == VertexKind::fixed && count[v] > 0) {
-            const double share = angle[v] / count[v];
-            bound[v] = share > 0 && share < kPi ? std::sin(share) : 0;
-        }
-    return bound;
-}
-
-// A quad below `target` is forced there by the geometry when one of its corners is a fixed
-// vertex whose bound is below the target, or a corner below the target whose vertex and both
-// neighbours are fixed: no smoothing can lift it.
-bool forced_below(const QuadMesh& m, const std::vector<double>& bound, int32_t q, double target) {
-    const int32_t* v = m.quads.data() + 4 * q;
-    auto fixed = [&](int32_t k) { return m.vertex_kind[std::size_t(v[(k + 4) % 4])] == VertexKind::fixed; };
-    for (int32_t k = 0; k < 4; ++k) {
-        if (bound[std::size_t(v[k])] < target) return true;
-        if (fixed(k - 1) && fixed(k) && fixed(k + 1) &&
-            crossblock::corner_scaled_jacobian(m.vertices[std::size_t(v[(k + 3) % 4])], m.vertices[std::size_t(v[k])],
-                                               m.vertices[std::size_t(v[(k + 1) % 4])]) < target)
-            return true;
-    }
-    return false;
-}
-
-// Whether a free corner v of the quad is held below `target` by the corners that only it
-// moves (their other two vertices fixed): the best of their least over a fine grid of places
-// for v, 201 x 201 over a square of twice the longest edge round it, is below the target. An
-// interior v only (one that slides is left to the smoother's word).
-bool held_by_fixed_neighbours(const QuadMesh& m, int32_t q, double target) {
-    auto fixed = [&](int32_t v) { return m.vertex_kind[std::size_t(v)] == VertexKind::fixed; };
-    for (int32_t k = 0; k < 4; ++k) {
-        const int32_t v = m.quads[std::size_t(4 * q + k)];
-        if (m.vertex_kind[std::size_t(v)] != VertexKind::interior) continue;
-        std::vector<std::array<int32_t, 3>> corners;  // (previous, at, next), v among them
-        double reach = 0;
-        for (int32_t p = 0; p < m.quad_count(); ++p) {
-            const int32_t* w = m.quads.data() + 4 * p;
-            if (std::find(w, w + 4, v) == w + 4) continue;
-            for (int32_t i = 0; i < 4; ++i) {
-                const std::array<int32_t, 3> c = {w[(i + 3) % 4], w[i], w[(i + 1) % 4]};
-                int32_t free = 0;
-                for (int32_t u : c) free += !fixed(u) && u != v;
-                if (free == 0 && std::find(c.begin(), c.end(), v) != c.end()) corners.push_back(c);
-                reach = std::max(reach, length(m.vertices[std::size_t(w[i])], m.vertices[std::size_t(v)]));
-            }
-        }
-        if (corners.empty()) continue;
-        const Vec2 centre = m.vertices[std::size_t(v)];
-        double best = -2;
-        for (int32_t i = 0; i <= 200 && best < target; ++i)
-            for (int32_t j = 0; j <= 200 && best < target; ++j) {
-                const Vec2 p{centre.x + reach * (i / 100.0 - 1), centre.y + reach * (j / 100.0 - 1)};
-                auto place = [&](int32_t u) { return u == v ? p : m.vertices[std::size_t(u)]; };
-                double worst = 1;
-                for (const auto& c : corners)
-                    worst = std::min(worst, crossblock::corner_scaled_jacobian(place(c[0]), place(c[1]), place(c[2])));
-                best = std::max(best, worst);
-            }
-        if (best < target) return true;
-    }
-    return false;
-}
-
-// A loop through the points, none of them written as a corner.
-cbtest::LoopSpec loop_through(std::vector<Vec2> points) {
-    cbtest::LoopSpec l;
-    l.points = std::move(points);
-    l.corner.assign(l.points.size(), 0);
-    return l;
-}
-
-struct Known {
-    const char* name;
-    cbtest::DomainSpec spec;
-};
-
-std::vector<Known> known_shapes(double h) {
-    std::vector<Known> k(4);
-    k[0] = {"unit square", {}};
-    k[0].spec.outer = loop_through({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-    k[1] = {"L-shape", {}};
-    k[1].spec.outer = loop_through({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
-    k[2] = {"disk", {}};
-    std::vector<Vec2> circle;
-    for (int i = 0; i < 96; ++i) circle.push_back({std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96)});
-    k[2].spec.outer = loop_through(circle);
-    k[3] = {"square with a square hole", {}};
-    k[3].spec.outer = loop_through({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
-    k[3].spec.holes.push_back(loop_through({{1, 1}, {1, 2}, {2, 2}, {2, 1}}));
-    for (Known& s : k) s.spec.size = h;
-    return k;
-}
-
 }  // namespace
 
 TEST_CASE("quad mesh: known shapes give valid, conforming, covering meshes with the singularities as irregular vertices") {
     for (double h : {0.1, 0.05}) {
-        for (const Known& k : known_shapes(h)) {
+        for (const cbtest::KnownShape& k : cbtest::known_shapes(h)) {
             const std::string name = k.name;
             CAPTURE(name);
             CAPTURE(h);
@@ -514,8 +410,36 @@ TEST_CASE("quad mesh: known shapes give valid, conforming, covering meshes with 
                          << r.quads->quality.irregular_vertices << " irregular, " << r.quads->smoothing_sweeps << " sweeps");
         }
     }
+    // The NACA 0012 in its box (the demo's input), and rotated and scaled copies of the shapes.
+    {
+        std::ifstream in("examples/geometries/naca0012.cbg", std::ios::binary);
+        REQUIRE_MESSAGE(in.good(), "cannot read examples/geometries/naca0012.cbg (run the tests from the repository root)");
+        std::ostringstream text;
+        text << in.rdbuf();
+        Run r(text.str());
+        REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
+        Report report;
+        CHECK(mesh_problems(r, &report) == "");
+        CHECK(report.irregular_found == report.irregular_expected);
+        CHECK(r.quads->quality.min_scaled_jacobian >= 0.3);
+        MESSAGE("NACA 0012: " << r.layout->blocks.size() << " blocks, " << r.quads->quad_count() << " quads, min SJ "
+                              << r.quads->quality.min_scaled_jacobian);
+    }
+    for (const cbtest::KnownShape& k : cbtest::known_shapes(0.1))
+        for (const auto& [angle, scale] : {std::pair{0.5, 1.0}, std::pair{1.0, 1e-3}, std::pair{2.0, 1e3}}) {
+            const std::string name = k.name;
+            CAPTURE(name);
+            CAPTURE(angle);
+            CAPTURE(scale);
+            Run r(cbtest::render_cbg(cbtest::transformed(k.spec, scale, angle, {0.25, -0.5})));
+            REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
+            Report report;
+            CHECK(mesh_problems(r, &report) == "");
+            CHECK(report.irregular_found == report.irregular_expected);
+            CHECK(r.quads->quality.min_scaled_jacobian >= 0.3);
+        }
     // The unit square at h = 0.1: one 10 x 10 grid of squares, all of them exactly.
-    Run r(cbtest::render_cbg(known_shapes(0.1)[0].spec));
+    Run r(cbtest::render_cbg(cbtest::known_shapes(0.1)[0].spec));
     REQUIRE(r.error.empty());
     REQUIRE(r.quads->grids.size() == 1);
     CHECK(r.quads->grids[0].ni == 10);
@@ -526,12 +450,9 @@ TEST_CASE("quad mesh: known shapes give valid, conforming, covering meshes with 
 
 TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh without an inverted quad") {
     cbtest::Rng rng(777);
-    int32_t runs = 0, earlier = 0, failed = 0, invalid = 0, transitions = 0, collapses = 0;
+    int32_t runs = 0, earlier = 0, failed = 0, invalid = 0, transitions = 0, collapses = 0, repaired = 0, restored = 0;
     Report report;
-    std::string first_failure, first_problem, earlier_failure, worst_note;
-    double worst = 1;
-    int32_t pinned_below = 0, forced_meshes = 0, lone_meshes = 0;
-    std::string below_list;
+    std::string first_failure, first_problem, earlier_failure, below_list;
     for (int k = 0; k < 300; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
@@ -554,50 +475,16 @@ TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh wit
             if (failed <= 8) first_failure += "seed " + std::to_string(seed) + ": " + r.error + "\n";
             continue;
         }
+        const QuadMesh& m = *r.quads;
         transitions += int32_t(r.divisions->transition_blocks.size());
         const bool collapse = r.divisions->zero_segments > 0;
         collapses += collapse;
+        repaired += m.repair_rounds > 0;
+        restored += m.restored_arcs;
         const std::string p = mesh_problems(r, &report, !collapse);
-        // The worst quad of the family, and whether the smoother could have moved any corner of it.
-        const QuadMesh& m = *r.quads;
-        for (int32_t q = 0; q < m.quad_count(); ++q)
-            if (crossblock::scaled_jacobian(m, q) < worst) {
-                worst = crossblock::scaled_jacobian(m, q);
-                int32_t movable = 0;
-                for (int32_t k = 0; k < 4; ++k) movable += m.vertex_kind[std::size_t(m.quads[std::size_t(4 * q + k)])] != VertexKind::fixed;
-                worst_note = "the worst quad, scaled Jacobian " + std::to_string(worst) + ": seed " + std::to_string(seed) + ", block " +
-                             std::to_string(m.quad_block[std::size_t(q)]) + ", " + std::to_string(movable) + " of its corners movable, " +
-                             std::to_string(r.divisions->zero_segments) + " zero arcs in the layout";
-            }
-        // Below the target: how many of those meshes have a worst quad with no movable corner.
-        if (m.quality.min_scaled_jacobian < 0.3)
-            for (int32_t q = 0; q < m.quad_count(); ++q)
-                if (crossblock::scaled_jacobian(m, q) == m.quality.min_scaled_jacobian) {
-                    int32_t movable = 0;
-                    for (int32_t k = 0; k < 4; ++k) movable += m.vertex_kind[std::size_t(m.quads[std::size_t(4 * q + k)])] != VertexKind::fixed;
-                    pinned_below += movable == 0;
-                    break;
-                }
-        // Below the target: forced by the geometry (every quad under 0.3 has a fixed corner
-        // that cannot give it 0.3), or not.
-        if (m.quality.min_scaled_jacobian < 0.3) {
-            const std::vector<double> bound = fixed_vertex_bounds(m);
-            bool forced = true, lone = true;
-            double least_bound = 2;
-            for (int32_t q = 0; q < m.quad_count(); ++q)
-                if (crossblock::scaled_jacobian(m, q) < 0.3) {
-                    forced = forced && forced_below(m, bound, q, 0.3);
-                    lone = lone && (forced_below(m, bound, q, 0.3) || held_by_fixed_neighbours(m, q, 0.3));
-                    for (int32_t k = 0; k < 4; ++k) least_bound = std::min(least_bound, bound[std::size_t(m.quads[std::size_t(4 * q + k)])]);
-                }
-            forced_meshes += forced;
-            lone_meshes += !forced && lone;
-            std::ostringstream line;
-            line << "seed " << seed << ": min SJ " << m.quality.min_scaled_jacobian
-                 << (forced ? ", forced" : lone ? ", held by fixed neighbours" : ", not forced")
-                 << " (least fixed-corner bound " << least_bound << "), " << r.divisions->zero_segments << " zero arcs\n";
-            below_list += line.str();
-        }
+        if (m.quality.min_scaled_jacobian < 0.3 && below_list.size() < 2000)
+            below_list += "seed " + std::to_string(seed) + ": min SJ " + std::to_string(m.quality.min_scaled_jacobian) + ", " +
+                          std::to_string(r.divisions->zero_segments) + " zero arcs\n";
         if (!p.empty()) {
             ++invalid;
             if (invalid <= 8) first_problem += "seed " + std::to_string(seed) + ": " + p + "\n";
@@ -605,38 +492,27 @@ TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh wit
     }
     MESSAGE(runs << " random domains: " << earlier << " stopped before the mesh, " << failed << " mesh failures, " << invalid
                  << " invalid meshes; " << report.quads << " quads; " << transitions << " transition blocks, " << collapses
-                 << " layouts with collapses; min scaled Jacobian " << report.min_sj << ", mean "
+                 << " layouts with collapses, " << repaired << " meshed again with " << restored
+                 << " collapses undone; min scaled Jacobian " << report.min_sj << ", mean "
                  << report.mean_sj_sum / std::max<int64_t>(report.quads, 1) << "; " << report.below_03 << " of " << report.meshes
-                 << " meshes have min SJ < 0.3 (the issue's target is >= 0.3); irregular vertices " << report.irregular_found
-                 << ", expected " << report.irregular_expected << ", " << report.irregular_mismatch << " meshes differ, "
-                 << report.vertex_mismatch << " vertices of another valence than expected");
-    MESSAGE("of them " << report.no_collapse << " meshes without a zero arc: min scaled Jacobian " << report.min_sj_no_collapse << ", "
-                       << report.no_collapse_below_03 << " with min SJ < 0.3, " << report.no_collapse_irregular_mismatch
-                       << " whose irregular vertices differ from the singular points; the largest collapsed share of a layout's area "
-                       << report.max_collapsed_fraction);
-    MESSAGE(worst_note << "; of the meshes below 0.3, " << pinned_below << " have a worst quad of four fixed corners, "
-                       << forced_meshes << " are forced there by the geometry (each quad under 0.3 has a fixed corner whose "
-                          "angle inside the domain, shared by its quads, has a sine under 0.3, or a corner under 0.3 "
-                          "of three fixed vertices), "
-                       << lone_meshes << " more are held there by fixed neighbours (each quad under 0.3 has a free corner "
-                          "whose corners among fixed vertices cannot all reach 0.3 wherever it goes, by a grid search):\n"
-                       << below_list);
+                 << " meshes have min SJ < 0.3; irregular vertices " << report.irregular_found << ", expected "
+                 << report.irregular_expected << ", " << report.irregular_mismatch << " meshes differ, " << report.vertex_mismatch
+                 << " vertices of another valence than expected");
+    MESSAGE("of them " << report.no_collapse << " meshes without a zero arc: min scaled Jacobian " << report.min_sj_no_collapse
+                       << "; the largest collapsed share of a layout's area " << report.max_collapsed_fraction);
     if (!earlier_failure.empty()) MESSAGE(earlier_failure);
     if (!first_failure.empty()) MESSAGE(first_failure);
     if (!first_problem.empty()) MESSAGE(first_problem);
+    if (!below_list.empty()) MESSAGE(below_list);
     if (!report.first_irregular_note.empty()) MESSAGE(report.first_irregular_note);
-    // Where the divisions collapse no block, every promise holds, the issue's 0.3 included.
-    CHECK(report.no_collapse >= 20);
-    CHECK(report.no_collapse_below_03 == 0);
-    CHECK(report.no_collapse_irregular_mismatch == 0);
-    // The whole family. `failed` is 3 today for a reason in the divisions stage (docs/mesh.md,
-    // "What fails"): collapses of tiny blocks merge a singular point into its landing on a
-    // straight loop, so a block corner there is flat between fixed vertices. It stays strict
-    // so that it passes once that is mended.
     CHECK(failed == 0);
     CHECK(invalid == 0);
+    CHECK(report.below_03 == 0);  // the issue's quality target, on every mesh
     CHECK(report.irregular_mismatch == 0);
-    CHECK(report.meshes >= 200);
+    CHECK(report.meshes >= 290);
+    // The family exercises what the target depends on: collapses, and undoing some of them.
+    CHECK(collapses >= 100);
+    CHECK(repaired >= 5);
 }
 
 TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3-valent and one 5-valent vertex") {
@@ -653,7 +529,7 @@ TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3
             CAPTURE(sides[3]);
             CAPTURE(aspect);
             cbtest::DomainSpec spec;
-            spec.outer = loop_through({{0, 0}, {aspect, 0}, {aspect, 1}, {0, 1}});
+            spec.outer = cbtest::loop_of({{0, 0}, {aspect, 0}, {aspect, 1}, {0, 1}});
             spec.size = 0.25;
             Run r(cbtest::render_cbg(spec), true);
             REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
@@ -698,9 +574,9 @@ TEST_CASE("quad mesh: a thin block between two nearly touching holes collapses a
     const double ax0 = margin, ax1 = margin + side, bx0 = ax1 + gap, bx1 = bx0 + side;
     const double ay0 = margin, ay1 = margin + side, by0 = ay0 + lift, by1 = ay1 + lift;
     cbtest::DomainSpec s;
-    s.outer = loop_through({{0, 0}, {bx1 + margin, 0}, {bx1 + margin, by1 + margin}, {0, by1 + margin}});
-    s.holes.push_back(loop_through({{ax0, ay0}, {ax0, ay1}, {ax1, ay1}, {ax1, ay0}}));
-    s.holes.push_back(loop_through({{bx0, by0}, {bx0, by1}, {bx1, by1}, {bx1, by0}}));
+    s.outer = cbtest::loop_of({{0, 0}, {bx1 + margin, 0}, {bx1 + margin, by1 + margin}, {0, by1 + margin}});
+    s.holes.push_back(cbtest::loop_of({{ax0, ay0}, {ax0, ay1}, {ax1, ay1}, {ax1, ay0}}));
+    s.holes.push_back(cbtest::loop_of({{bx0, by0}, {bx0, by1}, {bx1, by1}, {bx1, by0}}));
     s.size = size;
     Run r(cbtest::render_cbg(s));
     REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
@@ -725,7 +601,7 @@ TEST_CASE("quad mesh: a thin block between two nearly touching holes collapses a
 }
 
 TEST_CASE("quad mesh: the same layout and divisions give the same mesh, bit for bit") {
-    const Known disk = known_shapes(0.1)[2];
+    const cbtest::KnownShape disk = cbtest::known_shapes(0.1)[2];
     Run a(cbtest::render_cbg(disk.spec)), b(cbtest::render_cbg(disk.spec));
     REQUIRE(a.error.empty());
     REQUIRE(b.error.empty());

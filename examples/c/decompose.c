@@ -1,7 +1,8 @@
 /*
  * decompose.c - crossblock from C, start to finish: load a geometry file, decompose it,
- * print what was found (corners, the cross-field's singularities, the blocks of the layout
- * and the divisions of their sides) and the JSON report. Read this first; the header crossblock.h is the manual for each call.
+ * print what was found (corners, the cross-field's singularities, the blocks of the layout,
+ * the divisions of their sides and the quad mesh's structured grids) and the JSON report.
+ * Read this first; the header crossblock.h is the manual for each call.
  *
  *   cc -std=c99 decompose.c $(pkg-config --cflags --libs crossblock) -o decompose
  *   ./decompose [FILE]     FILE: .cbg (format v1) or .poly; default examples/geometries/naca0012.cbg
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
     int32_t singularities = 0, field_corners = 0, chi = 0, n_vertices = 0, n_triangles = 0;
     int32_t nodes = 0, arcs = 0, blocks = 0, separatrices = 0, t_junctions = 0;
     int32_t division_status = 0, transition_blocks = 0, zero_segments = 0;
+    int32_t mesh_vertices = 0, quads = 0, grids = 0, irregular = 0;
+    double min_jacobian = 0, mean_jacobian = 0;
     double objective = 0, bound = 0;
     double area = 0, size = 0;
     const char* json = NULL;
@@ -65,12 +68,10 @@ int main(int argc, char** argv) {
                (int)vertex, angle, (int)n_c);
     }
 
-    /* The pipeline, up to options.until. This example stops after the division numbers: the
-       quad mesh comes in a later version, and asking for a stage a version does not have yet
-       returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all four-sided blocks, or blocks
-       no division numbers fit, is CB_ERR_STAGE, never a result. */
+    /* The pipeline, up to options.until: by default every stage, the quad mesh last. A layout
+       that is not all four-sided blocks, blocks no division numbers fit, or a mesh that would
+       keep an inverted quad is CB_ERR_STAGE, never a result. */
     cb_options_init(&options, sizeof options);
-    options.until = CB_STAGE_DIVISIONS;
     status = cb_decompose(ctx, g, &options, &r);
     if (status != CB_OK) {
         fprintf(stderr, "%s\n", cb_context_errmsg(ctx));
@@ -125,6 +126,20 @@ int main(int argc, char** argv) {
         cb_result_block_divisions(r, i, n_sides, &transition);
         printf("  block %d: sides divided %d %d %d %d%s\n", (int)i, (int)n_sides[0], (int)n_sides[1],
                (int)n_sides[2], (int)n_sides[3], transition ? " (transition block)" : "");
+    }
+
+    /* The quad mesh: a structured grid of ni x nj quads per block (six per transition block),
+       conforming across the blocks. cb_result_quad_mesh gives all the quads at once,
+       cb_result_plot3d and cb_result_connectivity the grids as files for a CFD code. */
+    cb_result_mesh_summary(r, &mesh_vertices, &quads, &grids, &irregular, &min_jacobian, &mean_jacobian);
+    printf("  mesh: %d quads, %d vertices, %d grids, %d irregular vertices, scaled Jacobian min %.3f, mean %.3f\n",
+           (int)quads, (int)mesh_vertices, (int)grids, (int)irregular, min_jacobian, mean_jacobian);
+    for (i = 0; i < grids; ++i) {
+        int32_t block, patch, ni, nj;
+        const double* xy; /* (ni + 1) x (nj + 1) points, point (a, b) at xy[2 * (b * (ni + 1) + a)] */
+        cb_result_grid(r, i, &block, &patch, &ni, &nj, NULL, &xy);
+        printf("  grid %d: block %d patch %d, %d x %d quads from (%.3f, %.3f)\n", (int)i, (int)block, (int)patch,
+               (int)ni, (int)nj, xy[0], xy[1]);
     }
 
     /* The JSON report (keys are added, never renamed), NUL-terminated, in the arena. */

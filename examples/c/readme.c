@@ -13,8 +13,7 @@ int main(void) {
         fprintf(stderr, "%s\n", cb_context_errmsg(ctx)); /* demo.cbg:3:8: error: ... */
         return 2;
     }
-    cb_options_init(&opt, sizeof opt);
-    opt.until = CB_STAGE_DIVISIONS; /* the mesh stage is not implemented yet */
+    cb_options_init(&opt, sizeof opt); /* every stage, up to the quad mesh */
     if (cb_decompose(ctx, g, &opt, &r) != CB_OK || cb_result_report(r, &json, NULL) != CB_OK)
         return 3;
     puts(json);

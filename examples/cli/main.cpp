@@ -25,10 +25,11 @@ const char kUsage[] =
     "  --size H              target size, overrides the input's\n"
     "  --w1 W  --w2 W        weights of the size gradient and anisotropy terms (Eq. 14)\n"
     "  --smooth N            cross-field smoothing iterations (default 3)\n"
-    "  --until STAGE         geometry|triangulate|field|layout|divisions|mesh (default mesh,\n"
-    "                        not implemented yet: stop at divisions)\n"
-    "  --svg --msh --vtk --plot3d   write these files (after divisions the SVG and VTK\n"
-    "                        carry each arc's division number)\n"
+    "  --until STAGE         geometry|triangulate|field|layout|divisions|mesh (default mesh)\n"
+    "  --svg --msh --vtk     write a picture, a Gmsh MSH 4.1 and a legacy VTK file of the last\n"
+    "                        stage (after mesh: the quad mesh, its blocks as physical groups)\n"
+    "  --plot3d              write the structured grids (PLOT3D multiblock, formatted, 2D:\n"
+    "                        INPUT.xyz) and their block connectivity (INPUT.conn); needs mesh\n"
     "  --report FILE         write the JSON report (- for stdout)\n"
     "  --quiet               no progress on stderr\n"
     "  --version  --help\n"
@@ -253,6 +254,8 @@ int main(int argc, char** argv) {
     export_file(a.svg, ".svg", cb_result_svg);
     export_file(a.msh, ".msh", cb_result_msh);
     export_file(a.vtk, ".vtk", cb_result_vtk);
+    export_file(a.plot3d, ".xyz", cb_result_plot3d);
+    export_file(a.plot3d, ".conn", cb_result_connectivity);
     if (!a.report.empty()) {
         ok = cb_result_report(r, &text, &length) == CB_OK && write_file(a.report, text, length) && ok;
         if (ok && !a.quiet && a.report != "-") std::fprintf(stderr, "crossblock: wrote %s\n", a.report.c_str());

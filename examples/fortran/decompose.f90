@@ -1,7 +1,8 @@
 ! decompose.f90 - crossblock from Fortran, start to finish: load a geometry file, decompose
 ! it, print what was found (corners, the cross-field's singularities, the blocks of the
-! layout and the divisions of their sides) and the JSON report. Read this first; include/crossblock.f90 explains the module,
-! include/crossblock.h each call.
+! layout, the divisions of their sides and the quad mesh's structured grids) and the JSON
+! report. Read this first; include/crossblock.f90 explains the module, include/crossblock.h
+! each call.
 !
 !   gfortran -c crossblock.f90                       ! the module, once, with your compiler
 !   gfortran decompose.f90 crossblock.o $(pkg-config --libs crossblock) -o decompose
@@ -33,6 +34,8 @@ program decompose
   integer :: division_status, transition_blocks, zero_segments, n_sides(4)
   real(c_double) :: objective, bound
   logical :: transition
+  integer :: mesh_vertices, quads, grids, irregular, block, patch, ni, nj
+  real(c_double) :: min_jacobian, mean_jacobian
 
   path = "examples/geometries/naca0012.cbg"
   if (command_argument_count() >= 1) call get_command_argument(1, path)
@@ -74,11 +77,10 @@ program decompose
         ", ", angle, " degrees, n_c = ", n_c
   end do
 
-  ! The pipeline, up to until= (default: every stage). This example stops after the division
-  ! numbers: the quad mesh comes in a later version, and asking for a stage a version does
-  ! not have yet returns CB_ERR_NOT_IMPLEMENTED. A layout that is not all four-sided blocks,
-  ! or blocks no division numbers fit, is CB_ERR_STAGE, never a result.
-  call cbf_decompose(ctx, g, r, until=CB_STAGE_DIVISIONS, ierr=ierr)
+  ! The pipeline, up to until= (default: every stage, the quad mesh last). A layout that is
+  ! not all four-sided blocks, blocks no division numbers fit, or a mesh that would keep an
+  ! inverted quad is CB_ERR_STAGE, never a result.
+  call cbf_decompose(ctx, g, r, ierr=ierr)
   if (ierr /= CB_OK) then
     write (error_unit, '(a)') cbf_context_errmsg(ctx)
     if (ierr == CB_ERR_NOMEM) stop 4
@@ -132,6 +134,19 @@ program decompose
     else
       write (*, '(a,i0,a,4(1x,i0))') "  block ", i, ": sides divided", n_sides
     end if
+  end do
+
+  ! The quad mesh: a structured grid of ni x nj quads per block (six per transition block),
+  ! conforming across the blocks. cbf_result_quad_mesh gives all the quads at once (1-based
+  ! vertex numbers), cbf_result_plot3d and cbf_result_connectivity the grids as files for a
+  ! CFD code; cbf_result_grid's vertices= and xy= give a grid's points as (ni + 1, nj + 1).
+  call cbf_result_mesh_summary(r, mesh_vertices, quads, grids, irregular, min_jacobian, mean_jacobian)
+  write (*, '(a,i0,a,i0,a,i0,a,i0,a,f5.3,a,f5.3)') "  mesh: ", quads, " quads, ", mesh_vertices, " vertices, ", &
+      grids, " grids, ", irregular, " irregular vertices, scaled Jacobian min ", min_jacobian, ", mean ", mean_jacobian
+  do i = 1, grids
+    call cbf_result_grid(r, i, block, patch, ni, nj)
+    write (*, '(a,i0,a,i0,a,i0,a,i0,a,i0,a)') "  grid ", i, ": block ", block, " patch ", patch, ", ", ni, " x ", nj, &
+        " quads"
   end do
 
   ! The JSON report (keys are added, never renamed), as a string of its own length.

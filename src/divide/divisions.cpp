@@ -1,6 +1,7 @@
 // The divisions stage (paper §7): metric-length targets on the layout's arcs, the problem of its blocks, the solve, and errors that name blocks.
 #include "divide/divisions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -90,8 +91,11 @@ Vec2 block_point(const Layout& layout, const LayoutBlock& b) {
 }  // namespace
 
 Divisions compute_divisions(const Layout& layout, const Metric& metric, const DivisionOptions& options,
-                            std::pmr::memory_resource* memory) {
-    const DivisionProblem problem = division_problem(layout, metric, memory);
+                            std::pmr::memory_resource* memory, const std::pmr::vector<uint8_t>* keep_divided) {
+    DivisionProblem problem = division_problem(layout, metric, memory);
+    if (keep_divided)
+        for (std::size_t e = 0; e < problem.lower.size() && e < keep_divided->size(); ++e)
+            if ((*keep_divided)[e]) problem.lower[e] = std::max(problem.lower[e], 1);
     const DivisionSolution s = solve_divisions(problem, options, memory);
     if (s.status == DivisionStatus::infeasible) fail_unsolvable(layout, s);
     Divisions d(memory);

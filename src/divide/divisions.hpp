@@ -42,8 +42,10 @@ DivisionProblem division_problem(const Layout& layout, const Metric& metric, std
 
 // division_problem, then solve_divisions. Infeasible (no template set satisfies a chain)
 // throws Failure(Status::stage) naming the blocks of that chain, a point inside each: an
-// unsolvable layout is an error, never a wrong mesh.
+// unsolvable layout is an error, never a wrong mesh. Arcs e with keep_divided[e] != 0 (when
+// given: one entry per arc) get n >= 1 even where they could collapse (the mesh stage asks
+// for that where a collapse flattened its quads).
 Divisions compute_divisions(const Layout& layout, const Metric& metric, const DivisionOptions& options,
-                            std::pmr::memory_resource* memory);
+                            std::pmr::memory_resource* memory, const std::pmr::vector<uint8_t>* keep_divided = nullptr);
 
 }  // namespace crossblock

@@ -90,6 +90,25 @@ void write_divisions(const Divisions& d, JsonWriter& json) {
     json.end_object();
 }
 
+// Design §7's "mesh" object, then how the mesh came: its grids, the smoother's sweeps, the
+// quads that were inverted by the transfinite grids and untangled, and the collapses undone
+// (sound_collapses.hpp).
+void write_mesh(const QuadMesh& m, JsonWriter& json) {
+    json.begin_object("mesh");
+    json.integer("quads", m.quad_count());
+    json.integer("vertices", int64_t(m.vertices.size()));
+    json.integer("irregular_vertices", m.quality.irregular_vertices);
+    json.number("min_scaled_jacobian", m.quality.min_scaled_jacobian);
+    json.number("mean_scaled_jacobian", m.quality.mean_scaled_jacobian);
+    json.integer("inverted", m.quality.inverted);
+    json.integer("grids", int64_t(m.grids.size()));
+    json.integer("smoothing_sweeps", m.smoothing_sweeps);
+    json.integer("untangled", m.untangled);
+    json.integer("restored_arcs", m.restored_arcs);
+    json.integer("repair_rounds", m.repair_rounds);
+    json.end_object();
+}
+
 }  // namespace
 
 void write_report(const RunSummary& run, std::pmr::string& out) {
@@ -127,6 +146,7 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     if (run.field) write_field(*run.trimesh, *run.field, json);
     if (run.layout) write_layout(*run.layout, json);
     if (run.divisions) write_divisions(*run.divisions, json);
+    if (run.quads) write_mesh(*run.quads, json);
 
     json.begin_object("timings_ms");
     json.number("parse", d.parse_ms);
@@ -134,6 +154,7 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     if (run.field) json.number("field", run.field_ms);
     if (run.layout) json.number("layout", run.layout_ms);
     if (run.divisions) json.number("divisions", run.divisions_ms);
+    if (run.quads) json.number("mesh", run.mesh_ms);
     json.number("total", run.total_ms);
     json.end_object();
 

@@ -10,6 +10,7 @@
 #include "geometry/domain.hpp"
 #include "layout/layout.hpp"
 #include "mesh/trimesh.hpp"
+#include "quad/quad_mesh.hpp"
 
 namespace crossblock {
 
@@ -28,6 +29,8 @@ struct RunSummary {
     double layout_ms = 0;
     const Divisions* divisions = nullptr;      // from the divisions stage on
     double divisions_ms = 0;
+    const QuadMesh* quads = nullptr;           // from the mesh stage on
+    double mesh_ms = 0;
 };
 
 void write_report(const RunSummary& run, std::pmr::string& out);

@@ -189,21 +189,6 @@ void draw_field_corners(std::pmr::string& out, const Frame& f, const TriMesh& m,
     }
 }
 
-// A light colour of its own for block i: hues a golden angle apart never repeat, and any
-// few consecutive blocks (often neighbours) get far-apart hues.
-void block_colour(int32_t i, char (&hex)[8]) {
-    double h = std::fmod(137.50776405003785 * i, 360.0) / 60.0;  // sector of the colour wheel
-    double s = 0.65, l = 0.82;
-    double c = (1 - std::fabs(2 * l - 1)) * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = l - c / 2;
-    double rgb[3] = {0, 0, 0};
-    int sector = int(h) % 6;
-    const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
-    const double parts[3] = {c, x, 0};
-    for (int k = 0; k < 3; ++k) rgb[k] = parts[order[sector][k]];
-    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", int(std::lround((rgb[0] + m) * 255)),
-                  int(std::lround((rgb[1] + m) * 255)), int(std::lround((rgb[2] + m) * 255)));
-}
-
 // The arc's points in the direction a block entry (2 * arc + reversed) runs it, the last left
 // out: it is the next entry's first.
 void block_entry_points(std::pmr::string& out, const Frame& f, const Layout& l, int32_t entry) {
@@ -229,7 +214,7 @@ void draw_blocks(std::pmr::string& out, const Frame& f, const Layout& l) {
     for (std::size_t b = 0; b < l.blocks.size(); ++b) {
         const LayoutBlock& block = l.blocks[b];
         char colour[8];
-        block_colour(int32_t(b), colour);
+        svg_block_colour(int32_t(b), colour);
         out += "<polygon fill=\"";
         out += colour;
         out += "\" stroke=\"none\" points=\"";
@@ -367,6 +352,21 @@ void draw_layout_nodes(std::pmr::string& out, const Frame& f, const CrossField& 
 }
 
 }  // namespace
+
+// Hues a golden angle apart never repeat, and any few consecutive blocks (often neighbours)
+// get far-apart hues.
+void svg_block_colour(int32_t i, char (&hex)[8]) {
+    double h = std::fmod(137.50776405003785 * i, 360.0) / 60.0;  // sector of the colour wheel
+    double s = 0.65, l = 0.82;
+    double c = (1 - std::fabs(2 * l - 1)) * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = l - c / 2;
+    double rgb[3] = {0, 0, 0};
+    int sector = int(h) % 6;
+    const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+    const double parts[3] = {c, x, 0};
+    for (int k = 0; k < 3; ++k) rgb[k] = parts[order[sector][k]];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", int(std::lround((rgb[0] + m) * 255)),
+                  int(std::lround((rgb[1] + m) * 255)), int(std::lround((rgb[2] + m) * 255)));
+}
 
 void write_geometry_svg(const Domain& d, std::pmr::string& out) {
     Frame f(d);

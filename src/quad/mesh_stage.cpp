@@ -55,11 +55,8 @@ class MeshBuilder {
 public:
     MeshBuilder(const Layout& layout, const Divisions& divisions, const Metric& metric, std::pmr::memory_resource* memory)
         : layout_(layout), divisions_(divisions), metric_(metric), memory_(memory), proto_at_(memory), proto_kind_(memory),
-          proto_ref_(memory), arc_first_(memory), parent_(memory), final_id_(memory), lengths_(memory) {
-        for (auto& s : side_) s = std::pmr::vector<int32_t>(memory);
-        for (auto& s : rotated_) s = std::pmr::vector<int32_t>(memory);
-        for (auto& s : line_) s = std::pmr::vector<int32_t>(memory);
-    }
+          proto_ref_(memory), arc_first_(memory), parent_(memory), final_id_(memory), lengths_(memory),
+          side_(4, memory), rotated_(4, memory), line_(11, memory) {}
 
     QuadMesh build() {
         check_sizes();
@@ -69,6 +66,7 @@ public:
         const std::size_t added = reserve_grids(mesh);
         merge_into(mesh, added);
         mesh.node_vertex.assign(final_id_.begin(), final_id_.begin() + std::ptrdiff_t(layout_.nodes.size()));
+        record_arc_vertices(mesh);
         for (int32_t b = 0; b < int32_t(layout_.blocks.size()); ++b) mesh_block(mesh, b);
         return mesh;
     }
@@ -278,6 +276,19 @@ private:
         mesh.quad_grid.reserve(quads);
         mesh.grid_vertices.reserve(grid_vertices);
         return interior;
+    }
+
+    void record_arc_vertices(QuadMesh& mesh) const {
+        const int32_t arcs = int32_t(layout_.arcs.size());
+        mesh.arc_vertex_start.reserve(std::size_t(arcs) + 1);
+        std::size_t total = 0;
+        for (int32_t e = 0; e < arcs; ++e) total += std::size_t(arc_n(e)) + 1;
+        mesh.arc_vertices.reserve(total);
+        for (int32_t e = 0; e < arcs; ++e) {
+            mesh.arc_vertex_start.push_back(int32_t(mesh.arc_vertices.size()));
+            for (int32_t k = 0; k <= arc_n(e); ++k) mesh.arc_vertices.push_back(final_id_[std::size_t(arc_vertex(e, k))]);
+        }
+        mesh.arc_vertex_start.push_back(int32_t(mesh.arc_vertices.size()));
     }
 
     void side_vertices(int32_t b, int32_t s, std::pmr::vector<int32_t>& out) const {
@@ -544,9 +555,12 @@ private:
     std::pmr::vector<int32_t> parent_;     // union-find over proto vertices
     std::pmr::vector<int32_t> final_id_;   // per proto vertex: its mesh vertex
     std::pmr::vector<double> lengths_;     // reused: piece lengths, grid parameters
-    std::pmr::vector<int32_t> side_[4];    // reused: the current block's sides
-    std::pmr::vector<int32_t> rotated_[4];
-    std::pmr::vector<int32_t> line_[11];
+    // Reused: the current block's sides, rotated sides, the transition's spokes. Vectors of
+    // vectors so that the inner ones take the arena too (assigning a pmr vector keeps its
+    // old resource).
+    std::pmr::vector<std::pmr::vector<int32_t>> side_;
+    std::pmr::vector<std::pmr::vector<int32_t>> rotated_;
+    std::pmr::vector<std::pmr::vector<int32_t>> line_;
 };
 
 // The quad and its position in its grid, for an error message.
@@ -592,9 +606,8 @@ double scaled_jacobian(const QuadMesh& mesh, int32_t quad) {
     return worst;
 }
 
-QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Divisions& divisions, const Metric& metric,
-                           const MeshOptions& options, std::pmr::memory_resource* memory) {
-    (void)domain;
+QuadMesh build_quad_mesh(const Layout& layout, const Divisions& divisions, const Metric& metric, const MeshOptions& options,
+                         std::pmr::memory_resource* memory) {
     MeshBuilder builder(layout, divisions, metric, memory);
     QuadMesh mesh = builder.build();
     SmoothOptions smooth;
@@ -603,9 +616,20 @@ QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Div
     mesh.smoothing_sweeps = result.sweeps;
     mesh.untangled = result.untangled;
     measure_quality(mesh, memory);
+    return mesh;
+}
+
+void require_no_inverted_quad(const QuadMesh& mesh) {
     if (mesh.quality.inverted > 0)
         for (int32_t q = 0; q < mesh.quad_count(); ++q)
             if (scaled_jacobian(mesh, q) <= 0) fail_inverted(mesh, q);
+}
+
+QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Divisions& divisions, const Metric& metric,
+                           const MeshOptions& options, std::pmr::memory_resource* memory) {
+    (void)domain;
+    QuadMesh mesh = build_quad_mesh(layout, divisions, metric, options, memory);
+    require_no_inverted_quad(mesh);
     return mesh;
 }
 

@@ -12,6 +12,10 @@ namespace crossblock {
 
 struct MeshOptions {
     int32_t smoothing_sweeps = 20;  // at most; 0: the transfinite grids as they are
+    // mesh_with_sound_collapses: a quad below this next to a vertex a collapse merged undoes
+    // that collapse (the quality target).
+    double collapse_min_scaled_jacobian = 0.3;
+    int32_t max_collapse_repairs = 4;  // rounds of re-solving the divisions
 };
 
 // 1. Each arc gets n + 1 points (its divisions), equally spaced in metric length along its
@@ -28,6 +32,14 @@ struct MeshOptions {
 // Throws Failure(Status::stage) if any quad is still inverted: an inverted quad is never output.
 QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Divisions& divisions,
                            const Metric& metric, const MeshOptions& options, std::pmr::memory_resource* memory);
+
+// compute_quad_mesh without the last check: the mesh, inverted quads and all (counted in
+// quality.inverted), for a caller that may mend the divisions and mesh again.
+QuadMesh build_quad_mesh(const Layout& layout, const Divisions& divisions, const Metric& metric, const MeshOptions& options,
+                         std::pmr::memory_resource* memory);
+
+// Throws Failure(Status::stage) naming the first inverted quad, if there is one.
+void require_no_inverted_quad(const QuadMesh& mesh);
 
 // The scaled Jacobian of a quad's corner k: the cross product of its two edges over the
 // product of their lengths; a quad's value is the least of its four (1 for a square).

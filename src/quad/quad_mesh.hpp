@@ -35,12 +35,16 @@ struct MeshQuality {
 
 struct QuadMesh {
     explicit QuadMesh(std::pmr::memory_resource* m)
-        : vertices(m), vertex_kind(m), vertex_ref(m), node_vertex(m), quads(m), quad_block(m), quad_grid(m), grids(m),
-          grid_vertices(m) {}
+        : vertices(m), vertex_kind(m), vertex_ref(m), node_vertex(m), arc_vertex_start(m), arc_vertices(m), quads(m),
+          quad_block(m), quad_grid(m), grids(m), grid_vertices(m) {}
     std::pmr::vector<Vec2> vertices;
     std::pmr::vector<VertexKind> vertex_kind;
     std::pmr::vector<int32_t> vertex_ref;      // on_arc: the Layout arc; else -1
     std::pmr::vector<int32_t> node_vertex;     // per Layout node: its vertex (several share one where arcs collapse)
+    // Per Layout arc e, its n + 1 vertices from `from` to `to` (one for n = 0):
+    // arc_vertices[arc_vertex_start[e] .. arc_vertex_start[e + 1]).
+    std::pmr::vector<int32_t> arc_vertex_start;
+    std::pmr::vector<int32_t> arc_vertices;
     std::pmr::vector<int32_t> quads;           // 4 per quad, counter-clockwise
     std::pmr::vector<int32_t> quad_block;      // per quad: its layout block
     std::pmr::vector<int32_t> quad_grid;       // per quad: its StructuredGrid
@@ -49,6 +53,8 @@ struct QuadMesh {
     MeshQuality quality;
     int32_t smoothing_sweeps = 0;  // sweeps the smoother made
     int32_t untangled = 0;         // quads that were inverted before smoothing and are not now
+    int32_t restored_arcs = 0;     // arcs the divisions had collapsed, given n >= 1 for this mesh
+    int32_t repair_rounds = 0;     // times the divisions were solved again for that
 
     int32_t quad_count() const { return int32_t(quads.size() / 4); }
 };

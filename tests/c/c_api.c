@@ -120,8 +120,7 @@ static void test_decompose_and_report(cb_context* ctx) {
     CHECK(cb_result_svg(r, &svg, &length) == CB_OK);
     CHECK(svg != NULL && starts_with(svg, "<svg"));
 
-    /* The layout and divisions stages run in the fixed buffer too; the mesh stage does not
-       exist yet. */
+    /* The layout, divisions and mesh stages run in the fixed buffer too. */
     options.until = CB_STAGE_LAYOUT;
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
     CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_LAYOUT);
@@ -129,12 +128,12 @@ static void test_decompose_and_report(cb_context* ctx) {
     CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
     CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_DIVISIONS);
     options.until = CB_STAGE_MESH;
-    r = (cb_result*)&options;
-    CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_NOT_IMPLEMENTED);
-    CHECK(r == NULL);
-    CHECK(strstr(cb_context_errmsg(ctx), "not implemented") != NULL);
-    CHECK(strstr(cb_context_errmsg(ctx), "the mesh stage") != NULL);
-    CHECK(strstr(cb_context_errmsg(ctx), "--until divisions") != NULL);
+    CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
+    CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_MESH);
+    /* NULL options are the defaults: every stage, the mesh last. */
+    r = NULL;
+    CHECK(cb_decompose(ctx, g, NULL, &r) == CB_OK);
+    CHECK(r != NULL && cb_result_stage(r, &stage) == CB_OK && stage == CB_STAGE_MESH);
 }
 
 static void test_parse_error(cb_context* ctx) {
@@ -752,6 +751,295 @@ static void test_divisions(const char* folder) {
     cb_context_destroy(ctx);
 }
 
+/* Twice the signed area of the polygon of n points p[k] (indices into xy, 2 doubles each). */
+static double twice_area(const double* xy, const int32_t* p, int n) {
+    double a = 0;
+    int k;
+    for (k = 0; k < n; ++k) {
+        const double* u = xy + 2 * p[k];
+        const double* v = xy + 2 * p[(k + 1) % n];
+        a += u[0] * v[1] - v[0] * u[1];
+    }
+    return a;
+}
+
+/* A quad as a key: its four vertex indices, rotated to start at the least (the orientation kept). */
+typedef struct {
+    int32_t v[4];
+    int32_t quad;
+} quad_key;
+
+static quad_key key_of(const int32_t* q, int32_t quad) {
+    quad_key k;
+    int s = 0, i;
+    for (i = 1; i < 4; ++i)
+        if (q[i] < q[s]) s = i;
+    for (i = 0; i < 4; ++i) k.v[i] = q[(s + i) % 4];
+    k.quad = quad;
+    return k;
+}
+
+static int compare_keys(const void* a, const void* b) {
+    const quad_key* x = (const quad_key*)a;
+    const quad_key* y = (const quad_key*)b;
+    int i;
+    for (i = 0; i < 4; ++i)
+        if (x->v[i] != y->v[i]) return x->v[i] < y->v[i] ? -1 : 1;
+    return 0;
+}
+
+/* A valid quad mesh seen from C: the summary agrees with the arrays; every quad counter-
+   clockwise (positive signed area) with its vertices and block in range; each grid's points
+   mesh vertices (vertices and xy agreeing with the quad mesh's xy), point (i, j) at
+   j * (ni + 1) + i so that cell (i, j) is a quad of the mesh in its block, each quad the cell
+   of exactly one grid (sum of ni * nj == quads); a grid block's grid n_sides[0] x n_sides[1];
+   the files' first lines. */
+static void check_mesh(const cb_result* r, const char* name) {
+    int32_t nv = -1, nq = -1, ng = -1, irregular = -1, mv = -1, mq = -1, blocks = 0, i, k, a, b;
+    int32_t bad_quads = 0, bad_grids = 0, bad_points = 0, bad_cells = 0, cells = 0;
+    double least = -1, mean = -1;
+    const double* xy = NULL;
+    const int32_t* quads = NULL;
+    const int32_t* quad_block = NULL;
+    quad_key* keys;
+    int32_t* used;
+
+    CHECK(cb_result_mesh_summary(r, &nv, &nq, &ng, &irregular, &least, &mean) == CB_OK);
+    CHECK(nv > 0 && nq > 0 && ng > 0 && irregular >= 0);
+    CHECK(least > 0 && least <= mean && mean <= 1);
+    CHECK(cb_result_quad_mesh(r, &xy, &mv, &quads, &quad_block, &mq) == CB_OK);
+    CHECK(mv == nv && mq == nq && xy != NULL && quads != NULL && quad_block != NULL);
+    CHECK(cb_result_layout_counts(r, NULL, NULL, &blocks, NULL, NULL) == CB_OK);
+    if (mv != nv || mq != nq || !xy || !quads || !quad_block || nq <= 0) return;
+    for (k = 0; k < nq; ++k) {
+        int ok = quad_block[k] >= 0 && quad_block[k] < blocks;
+        for (i = 0; i < 4; ++i) ok = ok && quads[4 * k + i] >= 0 && quads[4 * k + i] < nv;
+        if (!ok || !(twice_area(xy, quads + 4 * k, 4) > 0)) ++bad_quads;
+    }
+    keys = (quad_key*)malloc((size_t)nq * sizeof *keys);
+    used = (int32_t*)calloc((size_t)nq, sizeof *used);
+    if (!keys || !used || bad_quads) {
+        free(keys);
+        free(used);
+        CHECK(bad_quads == 0);
+        return;
+    }
+    for (k = 0; k < nq; ++k) keys[k] = key_of(quads + 4 * k, k);
+    qsort(keys, (size_t)nq, sizeof *keys, compare_keys);
+
+    for (k = 0; k < ng; ++k) {
+        int32_t block = -1, patch = -1, ni = -1, nj = -1, sides[4] = {0, 0, 0, 0}, transition = -1;
+        const int32_t* v = NULL;
+        const double* gxy = NULL;
+        if (cb_result_grid(r, k, &block, &patch, &ni, &nj, &v, &gxy) != CB_OK || !v || !gxy || block < 0 ||
+            block >= blocks || ni < 1 || nj < 1 || cb_result_block_divisions(r, block, sides, &transition) != CB_OK) {
+            ++bad_grids;
+            continue;
+        }
+        /* A grid block is one grid, n_sides[0] x n_sides[1]; a transition block six patches. */
+        if (transition ? patch < 0 || patch > 5 : patch != 0 || ni != sides[0] || nj != sides[1]) ++bad_grids;
+        for (i = 0; i < (ni + 1) * (nj + 1); ++i)
+            if (v[i] < 0 || v[i] >= nv || gxy[2 * i] != xy[2 * v[i]] || gxy[2 * i + 1] != xy[2 * v[i] + 1]) ++bad_points;
+        if (bad_points) continue;
+        for (b = 0; b < nj; ++b)
+            for (a = 0; a < ni; ++a) {
+                /* Cell (a, b): points (a, b), (a + 1, b), (a + 1, b + 1), (a, b + 1), counter-clockwise. */
+                int32_t c[4];
+                quad_key want, *found;
+                c[0] = v[b * (ni + 1) + a];
+                c[1] = v[b * (ni + 1) + a + 1];
+                c[2] = v[(b + 1) * (ni + 1) + a + 1];
+                c[3] = v[(b + 1) * (ni + 1) + a];
+                want = key_of(c, -1);
+                found = (quad_key*)bsearch(&want, keys, (size_t)nq, sizeof *keys, compare_keys);
+                ++cells;
+                if (!found || quad_block[found->quad] != block) ++bad_cells;
+                else ++used[found->quad];
+            }
+    }
+    for (k = 0; k < nq; ++k) bad_cells += used[k] != 1;
+    free(keys);
+    free(used);
+    if (bad_quads || bad_grids || bad_points || bad_cells || cells != nq)
+        fprintf(stderr, "c_api: %s: bad quads %d, grids %d, points %d, cells %d; %d cells, %d quads\n", name,
+                (int)bad_quads, (int)bad_grids, (int)bad_points, (int)bad_cells, (int)cells, (int)nq);
+    CHECK(bad_quads == 0);
+    CHECK(bad_grids == 0);
+    CHECK(bad_points == 0);
+    CHECK(bad_cells == 0);
+    CHECK(cells == nq);
+}
+
+/* The files of the mesh stage: PLOT3D and the connectivity begin as documented; MSH, VTK and
+   SVG are the quad mesh's. */
+static void check_mesh_files(cb_result* r, const char* name) {
+    const char* text = NULL;
+    size_t length = 0;
+    int32_t ng = 0, ni = 0, nj = 0;
+    CHECK(cb_result_mesh_summary(r, NULL, NULL, &ng, NULL, NULL, NULL) == CB_OK);
+    CHECK(cb_result_grid(r, 0, NULL, NULL, &ni, &nj, NULL, NULL) == CB_OK);
+
+    /* PLOT3D: the number of grids, then "ni+1 nj+1" per grid. */
+    CHECK(cb_result_plot3d(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && length > 0);
+    if (text) {
+        char* end = NULL;
+        long grids = strtol(text, &end, 10), i_points = 0, j_points = 0;
+        CHECK(strlen(text) == length);
+        CHECK(grids == ng && *end == '\n');
+        i_points = strtol(end, &end, 10);
+        j_points = strtol(end, &end, 10);
+        if (i_points != ni + 1 || j_points != nj + 1) fprintf(stderr, "c_api: %s: PLOT3D grid 0 %ld x %ld\n", name, i_points, j_points);
+        CHECK(i_points == ni + 1 && j_points == nj + 1);
+    }
+    /* The connectivity: its title line, then the number of grids. */
+    text = NULL;
+    CHECK(cb_result_connectivity(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && length > 0);
+    if (text) {
+        const char* line = strchr(text, '\n');
+        CHECK(strlen(text) == length);
+        CHECK(starts_with(text, "# crossblock block connectivity "));
+        CHECK(line != NULL && strtol(line + 1, NULL, 10) == ng);
+    }
+    text = NULL;
+    CHECK(cb_result_msh(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && starts_with(text, "$MeshFormat\n4.1") && strstr(text, "\"block_") != NULL);
+    text = NULL;
+    CHECK(cb_result_vtk(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && starts_with(text, "# vtk DataFile") && strstr(text, "scaled_jacobian") != NULL);
+    text = NULL;
+    CHECK(cb_result_svg(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && starts_with(text, "<svg"));
+    text = NULL;
+    CHECK(cb_result_report(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && strstr(text, "\"mesh\": {") != NULL);
+}
+
+static void check_mesh_and_files(const cb_result* r, const char* name) {
+    check_mesh(r, name);
+    check_mesh_files((cb_result*)r, name); /* the texts go into the arena: not const */
+}
+
+/* The quad mesh accessors: usage before the stage, values, ranges, NULL outs, the option. */
+static void test_mesh(const char* folder) {
+    cb_context* ctx = NULL;
+    cb_geometry* g = NULL;
+    cb_result* r;
+    cb_options options;
+    int32_t nv = 99, nq = 99, ng = 99, irregular = 99, block = 99, patch = 99, ni = 99, nj = 99;
+    double least = 99, mean = 99;
+    const double* xy = NULL;
+    const int32_t* quads = NULL;
+    const int32_t* quad_block = NULL;
+    const int32_t* vertices = NULL;
+    const char* text = NULL;
+    size_t length = 99;
+
+    CHECK(cb_context_create(NULL, NULL, NULL, &ctx) == CB_OK);
+    if (!ctx) return;
+
+    /* Before the mesh stage: CB_ERR_USAGE with a message naming the call, outs left alone
+       (a text is set to NULL). */
+    r = decompose_file(ctx, folder, "square.cbg", CB_STAGE_DIVISIONS);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_mesh_summary(r, &nv, &nq, &ng, &irregular, &least, &mean) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_mesh_summary") != NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "mesh stage") != NULL);
+        CHECK(nv == 99 && nq == 99 && ng == 99 && irregular == 99 && least == 99 && mean == 99);
+        CHECK(cb_result_quad_mesh(r, &xy, &nv, &quads, &quad_block, &nq) == CB_ERR_USAGE);
+        CHECK(xy == NULL && quads == NULL && quad_block == NULL && nv == 99 && nq == 99);
+        CHECK(cb_result_grid(r, 0, &block, &patch, &ni, &nj, &vertices, &xy) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_grid") != NULL);
+        CHECK(block == 99 && patch == 99 && ni == 99 && nj == 99 && vertices == NULL && xy == NULL);
+        text = "untouched";
+        CHECK(cb_result_plot3d(r, &text, &length) == CB_ERR_USAGE);
+        CHECK(text == NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_plot3d") != NULL);
+        text = "untouched";
+        CHECK(cb_result_connectivity(r, &text, &length) == CB_ERR_USAGE);
+        CHECK(text == NULL);
+        CHECK(cb_result_report(r, &text, NULL) == CB_OK);
+        CHECK(text != NULL && strstr(text, "\"mesh\"") == NULL);
+    }
+    CHECK(cb_result_mesh_summary(NULL, &nv, &nq, &ng, &irregular, &least, &mean) == CB_ERR_USAGE);
+    CHECK(cb_result_quad_mesh(NULL, &xy, &nv, &quads, &quad_block, &nq) == CB_ERR_USAGE);
+    CHECK(cb_result_grid(NULL, 0, &block, &patch, &ni, &nj, &vertices, &xy) == CB_ERR_USAGE);
+    CHECK(cb_result_plot3d(NULL, &text, &length) == CB_ERR_USAGE);
+    CHECK(cb_result_connectivity(NULL, &text, &length) == CB_ERR_USAGE);
+    CHECK(cb_context_reset(ctx) == CB_OK);
+
+    /* Every example: a valid mesh, its grids and files. */
+    check_examples(ctx, folder, CB_STAGE_MESH, check_mesh_and_files);
+
+    /* Ranges and NULL outs on the disk. */
+    r = decompose_file(ctx, folder, "disk.cbg", CB_STAGE_MESH);
+    CHECK(r != NULL);
+    if (r) {
+        CHECK(cb_result_mesh_summary(r, NULL, NULL, &ng, NULL, NULL, NULL) == CB_OK);
+        CHECK(ng == 5); /* five grid blocks */
+        block = patch = ni = nj = 99;
+        vertices = NULL;
+        CHECK(cb_result_grid(r, ng, &block, &patch, &ni, &nj, &vertices, &xy) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "out of range") != NULL);
+        CHECK(cb_result_grid(r, -1, &block, &patch, &ni, &nj, &vertices, &xy) == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "index -1 out of range") != NULL);
+        CHECK(block == 99 && patch == 99 && ni == 99 && nj == 99 && vertices == NULL);
+        CHECK(cb_result_plot3d(r, NULL, &length) == CB_ERR_USAGE);
+        CHECK(cb_result_connectivity(r, NULL, NULL) == CB_ERR_USAGE);
+        CHECK(cb_result_mesh_summary(r, NULL, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(strcmp(cb_context_errmsg(ctx), "") == 0);
+        CHECK(cb_result_quad_mesh(r, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_grid(r, ng - 1, NULL, NULL, NULL, NULL, NULL, NULL) == CB_OK);
+        CHECK(cb_result_plot3d(r, &text, NULL) == CB_OK);
+        CHECK(cb_result_connectivity(r, &text, NULL) == CB_OK);
+    }
+
+    /* mesh_smoothing_sweeps: < 0 refused before any work; 0 keeps the transfinite grids,
+       whose corners are the blocks' corner nodes exactly. */
+    {
+        char path[1024];
+        sprintf(path, "%.900s/lshape.cbg", folder);
+        CHECK(cb_geometry_load(ctx, path, &g) == CB_OK);
+    }
+    if (g) {
+        int32_t grids = 0, k, c;
+        cb_options_init(&options, sizeof options);
+        CHECK(options.mesh_smoothing_sweeps == 20);
+        options.mesh_smoothing_sweeps = -1;
+        r = (cb_result*)&options;
+        CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_USAGE);
+        CHECK(r == NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "mesh_smoothing_sweeps") != NULL);
+        options.mesh_smoothing_sweeps = 0;
+        CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
+        CHECK(r != NULL);
+        if (r) {
+            check_mesh(r, "lshape.cbg, no smoothing");
+            CHECK(cb_result_mesh_summary(r, NULL, NULL, &grids, NULL, NULL, NULL) == CB_OK);
+            for (k = 0; k < grids; ++k) {
+                int32_t corners[4], at[4];
+                const double* p = NULL;
+                CHECK(cb_result_grid(r, k, &block, NULL, &ni, &nj, NULL, &p) == CB_OK);
+                CHECK(cb_result_block(r, block, corners, NULL) == CB_OK);
+                if (!p) continue;
+                /* Corners 0..3 of the block are points (0, 0), (ni, 0), (ni, nj), (0, nj). */
+                at[0] = 0;
+                at[1] = ni;
+                at[2] = nj * (ni + 1) + ni;
+                at[3] = nj * (ni + 1);
+                for (c = 0; c < 4; ++c) {
+                    double x = 0, y = 0;
+                    CHECK(cb_result_layout_node(r, corners[c], NULL, &x, &y, NULL, NULL) == CB_OK);
+                    CHECK(p[2 * at[c]] == x && p[2 * at[c] + 1] == y);
+                }
+            }
+        }
+    }
+    cb_context_destroy(ctx);
+}
+
 static void test_status_and_version(void) {
     cb_status code;
     CHECK(cb_version_number() == CB_VERSION_NUMBER);
@@ -793,6 +1081,7 @@ int main(int argc, char** argv) {
     test_field(folder);
     test_layout(folder);
     test_divisions(folder);
+    test_mesh(folder);
 
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

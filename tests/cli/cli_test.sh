@@ -287,32 +287,51 @@ for name in square disk lshape square_hole naca0012 feature; do
 done
 report_on_stdout divisions '"divisions": {"segments": '
 plot3d_refused divisions
-run 0 "--help names the stage to stop at" --help
-check "--help says mesh is not implemented" has "$OUT" "not implemented yet: stop at divisions"
 
-# --- a stage that does not exist yet: exit 3 ----------------------------------------------
+# --- the mesh stage (the default): exit 0, every file, the report's mesh keys ----------------
 
-run 3 "default until (mesh)" --report "$TMP/mesh.json" "$EXAMPLES/square.cbg"
-check "mesh: 'not implemented' on stderr" has "$ERR" "not implemented"
-check "mesh: failure report written" test -s "$TMP/mesh.json"
-check "mesh: failure report is JSON" json_ok "$TMP/mesh.json"
-check "mesh: failure report names the input" has "$TMP/mesh.json" "\"input\": \"$EXAMPLES/square.cbg\""
-check "mesh: failure report status is not ok" lacks "$TMP/mesh.json" '"status": "ok"'
-status=$(status_of "$TMP/mesh.json")
+for name in square disk lshape square_hole naca0012 feature; do
+    dir=$TMP/mesh_$name
+    run 0 "$name mesh" --svg --msh --vtk --plot3d --report "$dir/$name.json" -o "$dir" "$EXAMPLES/$name.cbg"
+    check "$name mesh: report is JSON" json_ok "$dir/$name.json"
+    check "$name mesh: report status ok" has "$dir/$name.json" '"status": "ok"'
+    for key in '"mesh": {"quads": [1-9]' '"vertices": ' '"irregular_vertices": ' '"min_scaled_jacobian": ' \
+        '"mean_scaled_jacobian": ' '"inverted": 0' '"mesh": [0-9]'; do
+        check "$name mesh: report has $key" has "$dir/$name.json" "$key"
+    done
+    sj=$(grep -o '"min_scaled_jacobian": [0-9.e+-]*' "$dir/$name.json" | sed 's/.*: //')
+    check "$name mesh: min scaled Jacobian $sj >= 0.3" awk "BEGIN { exit !($sj >= 0.3) }"
+    quads=$(grep -o '"mesh": {"quads": [0-9]*' "$dir/$name.json" | sed 's/.*: //')
+    check "$name mesh: msh has the blocks as physical groups" has "$dir/$name.msh" '"block_0"'
+    check "$name mesh: msh has the loops as physical groups" has "$dir/$name.msh" '"loop_0"'
+    check "$name mesh: vtk has a quad cell per quad ($quads)" has "$dir/$name.vtk" "^CELL_TYPES $quads\$"
+    check "$name mesh: vtk has the scaled Jacobian" has "$dir/$name.vtk" "SCALARS scaled_jacobian double"
+    check "$name mesh: vtk has the block ids" has "$dir/$name.vtk" "SCALARS block int"
+    grids=$(json_int "$dir/$name.json" grids)
+    check "$name mesh: PLOT3D starts with the grid count ($grids)" same_text "$(head -n 1 "$dir/$name.xyz" | tr -d ' ')" "$grids"
+    check "$name mesh: connectivity written" test -s "$dir/$name.conn"
+    check "$name mesh: SVG is closed" has "$dir/$name.svg" "</svg>"
+done
+report_on_stdout mesh '"mesh": {"quads": '
+run 0 "--help names the stages" --help
+check "--help lists mesh as the default" has "$OUT" "divisions|mesh (default mesh)"
+
+# --- a stage that fails: exit 3, a failure report, nothing written ---------------------------
+
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/wing.obj"
+run 3 "surface input with files" --svg --msh --report "$TMP/fail.json" -o "$TMP/fail_out" "$TMP/wing.obj"
+check "failure: failure report written" test -s "$TMP/fail.json"
+check "failure: failure report is JSON" json_ok "$TMP/fail.json"
+check "failure: failure report names the input" has "$TMP/fail.json" "\"input\": \"$TMP/wing.obj\""
+check "failure: failure report status is not ok" lacks "$TMP/fail.json" '"status": "ok"'
+status=$(status_of "$TMP/fail.json")
 message=$(head -n 1 "$ERR")
-check "mesh: failure status holds the message" same_text "$status" "$message"
-check "mesh: the message names the missing stage" has "$ERR" "the mesh stage is not implemented"
-check "mesh: the message says where to stop" has "$ERR" "--until divisions"
-run 3 "--until mesh" --until mesh "$EXAMPLES/square.cbg"
-check "--until mesh: names the stage" has "$ERR" "the mesh stage is not implemented"
+check "failure: failure status holds the message" same_text "$status" "$message"
+check "failure: no output files" empty_dir "$TMP/fail_out"
 run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh --vtk -o "$TMP/tri" "$EXAMPLES/square_hole.cbg"
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
 check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GRID"
-run 3 "--msh with the default until" --msh -o "$TMP/msh_mesh" "$EXAMPLES/square.cbg"
-check "not implemented: no output files" empty_dir "$TMP/msh_mesh"
-run 3 "--report - on failure" --report - "$EXAMPLES/square.cbg"
-check "--report - on failure prints the failure report" has "$OUT" '"status": "the mesh stage is not implemented'
 run 3 "surface input" --until geometry "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 

@@ -1,6 +1,6 @@
 ! Errors from Fortran (design §3, §6): a bad input's status, message, line, column and
 ! offset; files that cannot be read; messages of any length; null handles; status strings;
-! the stages that do not exist yet. Run: fortran_errors examples/geometries
+! every stage implemented, and one past the mesh refused. Run: fortran_errors examples/geometries
 program test_errors
   use, intrinsic :: iso_c_binding, only: c_associated, c_double, c_int64_t, c_loc, c_size_t, c_sizeof
   use crossblock
@@ -25,7 +25,7 @@ program test_errors
   call test_limits()
   call test_status_strings()
   call test_null_handles()
-  call test_stages_not_implemented()
+  call test_stages()
   call test_contexts_are_independent()
 
   call cbf_context_destroy(ctx)
@@ -199,11 +199,21 @@ contains
     call check_status(ierr, CB_ERR_USAGE, "a field corner of a null result")
     call cbf_result_crosses(r, ierr=ierr)
     call check_status(ierr, CB_ERR_USAGE, "the crosses of a null result")
+    call cbf_result_mesh_summary(r, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "the mesh summary of a null result")
+    call cbf_result_quad_mesh(r, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "the quad mesh of a null result")
+    call cbf_result_grid(r, 1, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a grid of a null result")
+    call check(len(cbf_result_plot3d(r, ierr)) == 0, "no PLOT3D text of a null result")
+    call check_status(ierr, CB_ERR_USAGE, "PLOT3D of a null result")
+    call check(len(cbf_result_connectivity(r, ierr)) == 0, "no connectivity text of a null result")
+    call check_status(ierr, CB_ERR_USAGE, "the connectivity of a null result")
   end subroutine test_null_handles
 
-  ! A stage this version does not implement yet fails with CB_ERR_NOT_IMPLEMENTED, a message
-  ! and no result; one it implements gives a result at that stage. Nothing else.
-  subroutine test_stages_not_implemented()
+  ! Every stage is implemented: each gives a result at that stage, the default (the mesh) too;
+  ! a stage past the mesh is refused.
+  subroutine test_stages()
     type(cbf_geometry) :: g
     type(cbf_result) :: r
     type(cb_options) :: options, blank
@@ -213,18 +223,14 @@ contains
       call cbf_context_reset(ctx)
       call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
       call cbf_decompose(ctx, g, r, until=stage, ierr=ierr)
-      if (ierr == CB_OK) then
-        call check(cbf_result_stage(r) == stage, "an implemented stage gives its result")
-      else
-        call check_status(ierr, CB_ERR_NOT_IMPLEMENTED, "a later stage is implemented or says it is not")
-        call check(.not. c_associated(r%ptr), "and gives no result")
-        call check(index(cbf_context_errmsg(ctx), "not implemented") > 0, "the message says not implemented")
-      end if
+      call check_status(ierr, CB_OK, "every stage is implemented")
+      if (ierr == CB_OK) call check(cbf_result_stage(r) == stage, "and gives its result")
     end do
     call cbf_context_reset(ctx)
     call cbf_geometry_load(ctx, dir // "/disk.cbg", g)
     call cbf_decompose(ctx, g, r, ierr=ierr) ! the default: every stage up to the mesh
-    call check(ierr == CB_OK .or. ierr == CB_ERR_NOT_IMPLEMENTED, "the default stages")
+    call check_status(ierr, CB_OK, "the default stages")
+    if (ierr == CB_OK) call check(cbf_result_stage(r) == CB_STAGE_MESH, "the default runs to the mesh")
     call cbf_decompose(ctx, g, r, until=CB_STAGE_MESH + 1, ierr=ierr)
     call check_status(ierr, CB_ERR_USAGE, "a stage that does not exist")
     call cbf_decompose(ctx, g, r, options=blank, ierr=ierr)
@@ -235,7 +241,7 @@ contains
     options%min_angle_deg = 70
     call cbf_decompose(ctx, g, r, options, ierr=ierr)
     call check_status(ierr, CB_ERR_USAGE, "an option out of range")
-  end subroutine test_stages_not_implemented
+  end subroutine test_stages
 
   ! An error on one context leaves another's message alone.
   subroutine test_contexts_are_independent()

@@ -3,7 +3,8 @@
 ! triangulation, its adjacency, MSH and VTK once that stage runs; the cross-field's counts,
 ! singularities, corners and crosses, 1-based, with Poincare-Hopf; the layout's counts, nodes,
 ! arcs, blocks and block sides, 1-based, chained corner to corner; the divisions' summary, per
-! arc and per block, 1-based, every block a grid or a transition), a progress callback that
+! arc and per block, 1-based, every block a grid or a transition; the quad mesh's summary, quads,
+! grids and files, 1-based, the grids agreeing with the quads), a progress callback that
 ! goes on or cancels, a metric callback, the version, and the raw cb_* interfaces with their
 ! 0-based indices. Run: fortran_results examples/geometries
 module callbacks
@@ -100,6 +101,14 @@ program test_results
   call test_divisions("disk.cbg")
   call test_divisions("naca0012.cbg")
   call test_divisions("feature.cbg")
+  call test_mesh_before_the_stage()
+  call test_mesh("square.cbg")
+  call test_mesh("lshape.cbg")
+  call test_mesh("disk.cbg")
+  call test_mesh("square_hole.cbg")
+  call test_mesh("naca0012.cbg")
+  call test_mesh("feature.cbg")
+  call test_mesh_smoothing_option()
   call test_raw_interfaces()
 
   call cbf_context_destroy(ctx)
@@ -128,6 +137,7 @@ contains
     call check(o%max_vertices == 50000000_c_int64_t, "default max vertices 50000000")
     call check(o%max_division_nodes == 200000_c_int64_t, "default max division nodes 200000")
     call check(o%max_division_seconds == 0, "default max division seconds 0 (none)")
+    call check(o%mesh_smoothing_sweeps == 20, "default mesh smoothing sweeps 20")
     call check(.not. c_associated(o%progress_user), "no progress user")
   end subroutine test_options
 
@@ -745,6 +755,247 @@ contains
     call cbf_context_destroy(heap)
   end subroutine test_divisions
 
+  ! Before the mesh stage every mesh accessor is CB_ERR_USAGE, and the outs say "nothing".
+  subroutine test_mesh_before_the_stage()
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: xy(:, :), grid_xy(:, :, :)
+    integer, allocatable :: quads(:, :), quad_block(:), vertices(:, :)
+    integer :: nv, nq, ng, irregular, block, patch, ni, nj
+    real(c_double) :: least, mean
+    character(len=:), allocatable :: text
+    if (.not. decomposed(heap, "square.cbg", CB_STAGE_DIVISIONS, g, r, "decompose the square until divisions")) return
+    nv = 7
+    nq = 7
+    least = 7
+    call cbf_result_mesh_summary(r, nv, nq, ng, irregular, least, mean, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no mesh summary at the divisions stage")
+    call check(nv == 0 .and. nq == 0 .and. ng == 0 .and. irregular == 0 .and. least == 0 .and. mean == 0, &
+               "and zero counts")
+    call check(index(cbf_context_errmsg(heap), "mesh stage") > 0, "the message names the mesh stage")
+    call cbf_result_quad_mesh(r, xy, quads, quad_block, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no quad mesh at the divisions stage")
+    call check(size(xy, 2) == 0 .and. size(quads, 2) == 0 .and. size(quad_block) == 0, "and empty arrays")
+    call cbf_result_grid(r, 1, block, patch, ni, nj, vertices, grid_xy, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no grid at the divisions stage")
+    call check(block == 0 .and. patch == 0 .and. ni == 0 .and. nj == 0 .and. size(vertices) == 0 .and. &
+               size(grid_xy) == 0, "and block 0, no points")
+    text = cbf_result_plot3d(r, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no PLOT3D at the divisions stage")
+    call check(len(text) == 0, "and an empty text")
+    text = cbf_result_connectivity(r, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no connectivity at the divisions stage")
+    call check(len(text) == 0, "and an empty text")
+    call check(index(cbf_result_report(r), '"mesh"') == 0, "no mesh in the report before the stage")
+    call cbf_context_destroy(heap)
+  end subroutine test_mesh_before_the_stage
+
+  ! The quad mesh of an example, seen from Fortran: the summary's counts agree with the arrays,
+  ! every quad counter-clockwise with 1-based vertex and block numbers, the grids cover the
+  ! quads (sum of ni * nj), their points are mesh vertices (the same coordinates) and their
+  ! cells the mesh's quads, a grid block's grid is n_sides(1) x n_sides(2); out-of-range grid
+  ! numbers refused; the files and the report; the raw interfaces' 0-based equivalents.
+  subroutine test_mesh(name)
+    character(len=*), intent(in) :: name
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    real(c_double), allocatable :: xy(:, :), grid_xy(:, :, :)
+    integer, allocatable :: quads(:, :), quad_block(:), vertices(:, :), cells(:)
+    integer :: nv, nq, ng, irregular, blocks, k, i, j, block, patch, ni, nj, n_sides(4), lines, first
+    integer :: bad_quads, bad_grids, bad_points, bad_cells, grid_quads, read_ng, read_ni, read_nj
+    integer(c_int32_t) :: raw_nv, raw_nq, raw_ng, raw_irregular, raw_block, raw_patch, raw_ni, raw_nj
+    real(c_double) :: least, mean, raw_least, raw_mean
+    type(c_ptr) :: raw_vertices, raw_xy
+    integer(c_int32_t), pointer :: raw_points(:)
+    logical :: transition
+    character(len=:), allocatable :: text, json
+    if (.not. decomposed(heap, name, CB_STAGE_MESH, g, r, name // ": decompose until the mesh")) return
+    call check(cbf_result_stage(r) == CB_STAGE_MESH, name // ": the stage completed is mesh")
+    call cbf_result_layout_counts(r, blocks=blocks)
+    call cbf_result_mesh_summary(r, nv, nq, ng, irregular, least, mean, ierr)
+    call check_status(ierr, CB_OK, name // ": mesh summary")
+    call check(nv > 0 .and. nq > 0 .and. ng > 0 .and. irregular >= 0, name // ": vertices, quads, grids")
+    call check(least > 0 .and. least <= mean .and. mean <= 1, name // ": 0 < min <= mean <= 1 scaled Jacobian")
+
+    ! The quads: (4, nq) 1-based vertex numbers, counter-clockwise, and 1-based block numbers.
+    call cbf_result_quad_mesh(r, xy, quads, quad_block, ierr)
+    call check_status(ierr, CB_OK, name // ": quad mesh")
+    call check(all(shape(xy) == [2, nv]) .and. all(shape(quads) == [4, nq]) .and. size(quad_block) == nq, &
+               name // ": xy(2, nv), quads(4, nq), quad_block(nq)")
+    if (.not. (all(shape(xy) == [2, nv]) .and. all(shape(quads) == [4, nq]) .and. size(quad_block) == nq)) then
+      call cbf_context_destroy(heap)
+      return
+    end if
+    call check(all(quads >= 1 .and. quads <= nv), name // ": vertex numbers are 1-based columns of xy")
+    call check(all(quad_block >= 1 .and. quad_block <= blocks), name // ": block numbers are 1-based")
+    bad_quads = 0
+    do k = 1, nq
+      if (.not. (quad_area(xy, quads(:, k)) > 0)) bad_quads = bad_quads + 1
+    end do
+    call check(bad_quads == 0, name // ": every quad counter-clockwise, of positive area")
+
+    ! The grids: 1-based numbers, the points (ni + 1, nj + 1) the mesh's vertices.
+    allocate(cells(nq))
+    cells = 0
+    bad_grids = 0
+    bad_points = 0
+    bad_cells = 0
+    grid_quads = 0
+    do k = 1, ng
+      call cbf_result_grid(r, k, block, patch, ni, nj, vertices, grid_xy, ierr)
+      if (ierr /= CB_OK .or. block < 1 .or. block > blocks .or. patch < 1 .or. patch > 6 .or. ni < 1 .or. nj < 1) then
+        bad_grids = bad_grids + 1
+        cycle
+      end if
+      if (.not. (all(shape(vertices) == [ni + 1, nj + 1]) .and. all(shape(grid_xy) == [2, ni + 1, nj + 1]))) then
+        bad_grids = bad_grids + 1
+        cycle
+      end if
+      grid_quads = grid_quads + ni * nj
+      call cbf_result_block_divisions(r, block, n_sides, transition)
+      if (.not. transition) then
+        if (patch /= 1 .or. ni /= n_sides(1) .or. nj /= n_sides(2)) bad_grids = bad_grids + 1
+      end if
+      if (any(vertices < 1 .or. vertices > nv)) then
+        bad_points = bad_points + 1
+        cycle
+      end if
+      do j = 1, nj + 1
+        do i = 1, ni + 1
+          if (any(grid_xy(:, i, j) /= xy(:, vertices(i, j)))) bad_points = bad_points + 1
+        end do
+      end do
+      ! Cell (i, j) is a quad of the block, counter-clockwise: (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1).
+      do j = 1, nj
+        do i = 1, ni
+          call mark_cell([vertices(i, j), vertices(i + 1, j), vertices(i + 1, j + 1), vertices(i, j + 1)], &
+                         block, quads, quad_block, cells, bad_cells)
+        end do
+      end do
+    end do
+    call check(bad_grids == 0, name // ": grids of 1-based blocks and patches; a grid block's is n_sides(1) x n_sides(2)")
+    call check(bad_points == 0, name // ": grid points are mesh vertices, xy(:, i, j) = xy(:, vertices(i, j))")
+    call check(grid_quads == nq, name // ": the grids' ni * nj sum to the quads")
+    call check(bad_cells == 0 .and. all(cells == 1), name // ": each grid cell is a quad of its block, each quad one cell")
+    call cbf_result_grid(r, 0, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": grid 0 does not exist (1-based)")
+    call check(index(cbf_context_errmsg(heap), "index -1 out of range") > 0, name // ": C's message names index -1")
+    call cbf_result_grid(r, ng + 1, block, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, name // ": grid ng + 1 does not exist")
+    call check(block == 0, name // ": and block 0")
+
+    ! The files: PLOT3D (the grid count, then each grid's point counts), the connectivity, MSH, VTK, SVG.
+    text = cbf_result_plot3d(r, ierr)
+    call check_status(ierr, CB_OK, name // ": PLOT3D")
+    lines = index(text, new_line("a"))
+    read_ng = -1
+    read_ni = -1
+    read_nj = -1
+    if (lines > 1) then
+      read (text(1:lines - 1), *, iostat=i) read_ng
+      first = index(text(lines + 1:), new_line("a"))
+      if (first > 1) read (text(lines + 1:lines + first - 1), *, iostat=i) read_ni, read_nj
+    end if
+    call cbf_result_grid(r, 1, ni=ni, nj=nj)
+    call check(read_ng == ng .and. read_ni == ni + 1 .and. read_nj == nj + 1, &
+               name // ": PLOT3D starts with the grid count, then grid 1's ni + 1, nj + 1")
+    text = cbf_result_connectivity(r, ierr)
+    call check_status(ierr, CB_OK, name // ": connectivity")
+    call check(index(text, "# crossblock block connectivity") == 1, name // ": the connectivity's first line")
+    text = cbf_result_msh(r, ierr)
+    call check_status(ierr, CB_OK, name // ": MSH of the quads")
+    call check(index(text, "$MeshFormat" // new_line("a") // "4.1") == 1 .and. index(text, '"block_') > 0, &
+               name // ": MSH 4.1 with block physical groups")
+    text = cbf_result_vtk(r, ierr)
+    call check_status(ierr, CB_OK, name // ": VTK of the quads")
+    call check(index(text, "# vtk DataFile") == 1 .and. index(text, "scaled_jacobian") > 0, &
+               name // ": legacy VTK with the scaled Jacobian")
+    text = cbf_result_svg(r, ierr)
+    call check_status(ierr, CB_OK, name // ": SVG of the quads")
+    call check(index(text, "<svg") == 1, name // ": the picture starts with <svg")
+    json = cbf_result_report(r)
+    call check(index(json, '"mesh": {') > 0 .and. index(json, '"min_scaled_jacobian": ') > 0, &
+               name // ": the report has the mesh")
+
+    ! The raw interfaces: 0-based, the friendly numbers minus 1.
+    call check_status(int(cb_result_mesh_summary(r%ptr, raw_nv, raw_nq, raw_ng, raw_irregular, raw_least, raw_mean)), &
+                      CB_OK, name // ": raw mesh summary")
+    call check(raw_nv == nv .and. raw_nq == nq .and. raw_ng == ng .and. raw_irregular == irregular .and. &
+               raw_least == least .and. raw_mean == mean, name // ": raw summary is the friendly one")
+    call check_status(int(cb_result_grid(r%ptr, 0_c_int32_t, raw_block, raw_patch, raw_ni, raw_nj, raw_vertices, raw_xy)), &
+                      CB_OK, name // ": raw grid 0")
+    call cbf_result_grid(r, 1, block, patch, ni, nj, vertices)
+    call check(raw_block == block - 1 .and. raw_patch == patch - 1 .and. raw_ni == ni .and. raw_nj == nj, &
+               name // ": raw grid 0 is friendly grid 1, block and patch 0-based")
+    call c_f_pointer(raw_vertices, raw_points, [(ni + 1) * (nj + 1)])
+    call check(all(raw_points == reshape(vertices, [(ni + 1) * (nj + 1)]) - 1), &
+               name // ": raw point (i, j) at j * (ni + 1) + i, 0-based, is friendly (i + 1, j + 1)")
+    call check_status(int(cb_result_grid(r%ptr, int(ng, c_int32_t), raw_block, raw_patch, raw_ni, raw_nj, raw_vertices, &
+                                         raw_xy)), CB_ERR_USAGE, name // ": raw grid ng does not exist")
+    call cbf_context_destroy(heap)
+  end subroutine test_mesh
+
+  ! Twice the signed area of a quad (counter-clockwise: > 0), by the shoelace formula.
+  pure function quad_area(xy, q) result(a)
+    real(c_double), intent(in) :: xy(:, :)
+    integer, intent(in) :: q(4)
+    real(c_double) :: a
+    integer :: k, l
+    a = 0
+    do k = 1, 4
+      l = mod(k, 4) + 1
+      a = a + xy(1, q(k)) * xy(2, q(l)) - xy(1, q(l)) * xy(2, q(k))
+    end do
+  end function quad_area
+
+  ! Finds the quad of block `block` that is the cell c (its vertices counter-clockwise, starting
+  ! anywhere) and counts it in cells; a cell that is no such quad counts in bad.
+  subroutine mark_cell(c, block, quads, quad_block, cells, bad)
+    integer, intent(in) :: c(4), block, quads(:, :), quad_block(:)
+    integer, intent(inout) :: cells(:), bad
+    integer :: k, s
+    do k = 1, size(quad_block)
+      if (quad_block(k) /= block) cycle
+      do s = 0, 3
+        if (all(cshift(quads(:, k), s) == c)) then
+          cells(k) = cells(k) + 1
+          return
+        end if
+      end do
+    end do
+    bad = bad + 1
+  end subroutine mark_cell
+
+  ! mesh_smoothing_sweeps: negative is refused before any work, 0 keeps the grids unsmoothed.
+  subroutine test_mesh_smoothing_option()
+    type(cbf_context) :: heap
+    type(cbf_geometry) :: g
+    type(cbf_result) :: r
+    type(cb_options) :: o
+    integer :: nq, nq_smoothed
+    real(c_double) :: least
+    call cbf_context_create(heap)
+    call cbf_geometry_load(heap, dir // "/disk.cbg", g)
+    call cbf_options_init(o)
+    o%mesh_smoothing_sweeps = -1
+    call cbf_decompose(heap, g, r, o, ierr=ierr)
+    call check_status(ierr, CB_ERR_USAGE, "mesh_smoothing_sweeps = -1 is refused")
+    call check(index(cbf_context_errmsg(heap), "mesh_smoothing_sweeps") > 0, "the message names the option")
+    call check(.not. c_associated(r%ptr), "and gives no result")
+    o%mesh_smoothing_sweeps = 0
+    call cbf_decompose(heap, g, r, o, ierr=ierr)
+    call check_status(ierr, CB_OK, "mesh_smoothing_sweeps = 0: the transfinite grids")
+    call cbf_result_mesh_summary(r, n_quads=nq, min_scaled_jacobian=least, ierr=ierr)
+    call check_status(ierr, CB_OK, "their summary")
+    call check(nq > 0 .and. least > 0, "quads, none inverted")
+    call cbf_decompose(heap, g, r, ierr=ierr)
+    call cbf_result_mesh_summary(r, n_quads=nq_smoothed)
+    call check(nq_smoothed == nq, "smoothing moves vertices, it adds no quads")
+    call cbf_context_destroy(heap)
+  end subroutine test_mesh_smoothing_option
+
   ! The example name decomposed until the stage, in a heap context of its own (a field needs
   ! more than the fixed megabyte of the others); false, the context destroyed, on failure.
   logical function decomposed(heap, name, until, g, r, what)
@@ -806,9 +1057,10 @@ contains
     call check_status(int(cb_result_report(r, text, length)), CB_OK, "raw report")
     call c_f_pointer(text, chars, [length + 1])
     call check(chars(1) == "{" .and. chars(length + 1) == c_null_char, "raw report: NUL-terminated JSON")
-    call check_status(int(cb_decompose(ctx%ptr, g, c_null_ptr, r)), CB_ERR_NOT_IMPLEMENTED, &
-                      "raw decompose with NULL options: the default stages")
-    call check(.not. c_associated(r), "raw: no result")
+    call check_status(int(cb_decompose(ctx%ptr, g, c_null_ptr, r)), CB_OK, &
+                      "raw decompose with NULL options: the default stages, to the mesh")
+    call check_status(int(cb_result_stage(r, stage)), CB_OK, "raw stage of the default run")
+    call check(stage == CB_STAGE_MESH, "raw: the defaults run to the mesh")
     call check(c_associated(cb_context_errmsg(ctx%ptr)), "raw errmsg is never NULL")
     call check(c_associated(cb_status_string(CB_ERR_IO)), "raw status string")
     call test_raw_field()

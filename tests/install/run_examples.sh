@@ -1,8 +1,8 @@
 #!/bin/sh
 # Runs the examples (examples/c/decompose.c, examples/fortran/decompose.f90), built in the
 # tree or against an installation: each decomposes the default NACA 0012 and a file given
-# on the command line until the divisions, prints counts, the blocks, their sides' divisions
-# and the report, and exits 2 with the message on bad input.
+# on the command line up to the quad mesh, prints counts, the blocks, their sides' divisions,
+# the mesh and its grids, and the report, and exits 2 with the message on bad input.
 # Usage (from the repository root): sh tests/install/run_examples.sh PROGRAM...
 set -u
 if [ $# -eq 0 ]; then

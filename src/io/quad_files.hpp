@@ -1,0 +1,35 @@
+// Files of the block-structured quad mesh a CFD code or viewer reads (design §7, issue 7):
+// Gmsh MSH 4.1, legacy VTK, PLOT3D multiblock with its block connectivity.
+#pragma once
+#include <memory_resource>
+#include <string>
+
+#include "geometry/domain.hpp"
+#include "layout/layout.hpp"
+#include "quad/quad_mesh.hpp"
+
+namespace crossblock {
+
+// Gmsh MSH 4.1 ASCII: a surface entity per layout block that has quads (physical
+// "block_<b>"), a curve entity per loop and feature (physicals "loop_<i>", "feature_<j>")
+// with the mesh edges along it as 2-node lines, the quads (type 3) on their block's surface.
+// Every mesh vertex is written once (node tags 1-based, vertex v is node v + 1), z = 0.
+void write_quadmesh_msh(const Domain& domain, const Layout& layout, const QuadMesh& mesh, std::pmr::string& out);
+
+// Legacy VTK unstructured grid of the quads (VTK_QUAD, type 9), z = 0: points in vertex
+// order, cells in quad order; cell data "block" (layout block), "grid" (StructuredGrid) and
+// "scaled_jacobian" (the quad's least corner value); point data "vertex_kind" (VertexKind).
+void write_quadmesh_vtk(const QuadMesh& mesh, std::pmr::string& out);
+
+// PLOT3D multiblock grid, whole (no iblank), formatted (ASCII), 2D: the number of grids,
+// then "ni nj" per grid (its vertex counts, StructuredGrid ni + 1 and nj + 1), then for each
+// grid all its x then all its y, i fastest. PLOT3D block g (1-based) is mesh.grids[g - 1].
+void write_plot3d(const QuadMesh& mesh, std::pmr::string& out);
+
+// The block connectivity file beside the PLOT3D grid (format in docs/connectivity.md):
+// for every side of every grid, its edges split into runs, each run either shared with a run
+// of another grid's side (that grid, side, index range, orientation) or on a boundary loop;
+// a run on a feature says so too. Indices 1-based like PLOT3D's.
+void write_connectivity(const Layout& layout, const QuadMesh& mesh, std::pmr::string& out);
+
+}  // namespace crossblock

@@ -1,0 +1,26 @@
+// The divisions and the mesh together: a collapse (n = 0, paper Fig. 22) that the mesh cannot lay flat is undone.
+#pragma once
+#include <memory_resource>
+
+#include "divide/divisions.hpp"
+#include "geometry/domain.hpp"
+#include "geometry/metric.hpp"
+#include "layout/layout.hpp"
+#include "quad/mesh_stage.hpp"
+
+namespace crossblock {
+
+// A collapse merges layout nodes (the ends of a zero arc) and the two long sides of a thin
+// block into one line of vertices. Where that puts a block corner on a straight loop, or
+// pinches a quad between fixed vertices, no smoothing can mend it: the arcs are not thin in
+// the mesh's eyes, however short they are. So: mesh; if a quad below
+// options.collapse_min_scaled_jacobian (or inverted) has a merged vertex, the zero arcs that
+// merged it get n >= 1, the divisions are solved again (`divisions` is replaced) and the
+// layout is meshed again; at most options.max_collapse_repairs times, keeping the better
+// mesh (the higher least scaled Jacobian). QuadMesh::restored_arcs and repair_rounds say
+// what it did. Throws Failure(Status::stage) if the mesh kept still has an inverted quad.
+QuadMesh mesh_with_sound_collapses(const Domain& domain, const Layout& layout, const Metric& metric,
+                                   const DivisionOptions& division_options, const MeshOptions& options,
+                                   Divisions& divisions, std::pmr::memory_resource* memory);
+
+}  // namespace crossblock
