@@ -66,12 +66,17 @@ struct DivisionsRun : LayoutRun {
     }
 };
 
-// The same, then the quad mesh on the divisions; `stage` is "mesh" when the mesh failed.
+// The same, then the quad mesh on the divisions (and the divisions solved again where the
+// mesh undoes a collapse); `stage` is "mesh" when the mesh failed. With mesh_now false the
+// mesh is left to make_mesh, so that a test may change the divisions first.
 struct MeshRun : DivisionsRun {
     std::optional<crossblock::QuadMesh> quads;
 
-    explicit MeshRun(const std::string& text, const crossblock::MeshOptions& options = {}) : DivisionsRun(text) {
-        if (!error.empty()) return;
+    explicit MeshRun(const std::string& text, bool mesh_now = true) : DivisionsRun(text) {
+        if (error.empty() && mesh_now) make_mesh();
+    }
+
+    void make_mesh(const crossblock::MeshOptions& options = {}) {
         try {
             quads.emplace(crossblock::mesh_with_sound_collapses(domain, *layout, *metric, crossblock::DivisionOptions{},
                                                                  options, *divisions, &arena));

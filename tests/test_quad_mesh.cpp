@@ -21,8 +21,7 @@
 #include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
 #include "layout/layout_stage.hpp"
-#include "mesh/triangulate.hpp"
-#include "quad/sound_collapses.hpp"
+#include "layout_run.hpp"
 #include "quad/mesh_stage.hpp"
 #include "quad/quad_smooth.hpp"
 #include "read_domain.hpp"
@@ -42,48 +41,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// A text through every stage up to the quad mesh, on one arena. `error` is the failure's
-// message and `stage` where it came, empty when the mesh was made. With `divisions_only`
-// the mesh stage is left to the test (which may change the divisions first).
-struct Run {
-    std::pmr::monotonic_buffer_resource arena;
-    crossblock::Domain domain{&arena};
-    std::optional<crossblock::Metric> metric;
-    std::optional<crossblock::TriMesh> mesh;
-    std::optional<crossblock::CrossField> field;
-    std::optional<Layout> layout;
-    std::optional<Divisions> divisions;
-    std::optional<QuadMesh> quads;
-    std::string error, stage;
-
-    explicit Run(const std::string& text, bool divisions_only = false) {
-        const cbtest::Outcome read = cbtest::read_into(domain, text);
-        REQUIRE_MESSAGE(read.ok, read.message);
-        metric.emplace(domain);
-        try {
-            stage = "layout";
-            mesh.emplace(crossblock::triangulate(domain, *metric, crossblock::TriangulateOptions{}, &arena));
-            crossblock::FieldOptions fo;
-            fo.w1 = domain.w1;
-            fo.w2 = domain.w2;
-            field.emplace(crossblock::compute_cross_field(domain, *mesh, *metric, fo, &arena));
-            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
-            stage = "divisions";
-            divisions.emplace(crossblock::compute_divisions(*layout, *metric, crossblock::DivisionOptions{}, &arena));
-            stage.clear();
-            if (!divisions_only) make_mesh();
-        } catch (const Failure& f) {
-            error = f.message();
-        }
-    }
-
-    void make_mesh() {
-        stage = "mesh";
-        quads.emplace(crossblock::mesh_with_sound_collapses(domain, *layout, *metric, crossblock::DivisionOptions{},
-                                                             crossblock::MeshOptions{}, *divisions, &arena));
-        stage.clear();
-    }
-};
+using Run = cbtest::MeshRun;
 
 double length(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
@@ -456,14 +414,7 @@ TEST_CASE("quad mesh: 300 seeded random domains with holes and features mesh wit
     for (int k = 0; k < 300; ++k) {
         const uint64_t seed = rng.next();
         cbtest::Rng local(seed);
-        cbtest::DomainSpec s = cbtest::random_domain(local);
-        // The sizes of tests/test_divisions_pipeline.cpp's family.
-        if (s.size > 0) s.size = std::max(s.size, 0.05);
-        for (auto& mm : s.metric) {
-            mm.h1 = std::max(mm.h1, 0.04);
-            mm.h2 = std::max(mm.h2, 0.04);
-        }
-        Run r(cbtest::render_cbg(s));
+        Run r(cbtest::render_cbg(cbtest::random_pipeline_domain(local)));
         ++runs;
         if (!r.error.empty() && r.stage != "mesh") {
             ++earlier;  // the earlier stages' own tests answer for these
@@ -531,7 +482,7 @@ TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3
             cbtest::DomainSpec spec;
             spec.outer = cbtest::loop_of({{0, 0}, {aspect, 0}, {aspect, 1}, {0, 1}});
             spec.size = 0.25;
-            Run r(cbtest::render_cbg(spec), true);
+            Run r(cbtest::render_cbg(spec), false);
             REQUIRE_MESSAGE(r.error.empty(), r.stage << ": " << r.error);
             const Layout& l = *r.layout;
             REQUIRE(l.blocks.size() == 1);
@@ -544,6 +495,7 @@ TEST_CASE("quad mesh: a hand-made transition block becomes six grids round one 3
             d.transition.assign(1, 1);
             d.transition_blocks.assign(1, 0);
             r.make_mesh();
+            REQUIRE_MESSAGE(r.error.empty(), r.error);
             const QuadMesh& m = *r.quads;
             Report report;
             CHECK(mesh_problems(r, &report) == "");

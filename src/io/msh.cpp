@@ -17,16 +17,6 @@ struct TaggedEdge {
     int32_t a, b;
 };
 
-void put_line(std::pmr::string& out, std::initializer_list<int64_t> values) {
-    bool first = true;
-    for (int64_t v : values) {
-        if (!first) out += ' ';
-        first = false;
-        append_integer(out, v);
-    }
-    out += '\n';
-}
-
 // Loop and feature edges, each once, in the direction that has the domain on its left,
 // grouped by curve (a counting sort: std::stable_sort would take a buffer from the heap).
 Vector<TaggedEdge> tagged_edges(const Domain& d, const TriMesh& m, std::pmr::memory_resource* r) {
@@ -85,12 +75,12 @@ void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out)
     out += "2 1 \"domain\"\n$EndPhysicalNames\n";
 
     out += "$Entities\n";
-    put_line(out, {0, curves, 1, 0});
+    append_integer_line(out, {0, curves, 1, 0});
     for (int32_t i = 0; i < curves; ++i) {
         append_integer(out, i + 1);
         out += ' ';
         put_box(out, i < loops ? d.loops[i].points : d.features[i - loops].points);
-        put_line(out, {1, i + 1, 0});  // one physical tag, no bounding points
+        append_integer_line(out, {1, i + 1, 0});  // one physical tag, no bounding points
     }
     out += "1 ";
     put_box(out, d.loops[0].points);
@@ -105,9 +95,9 @@ void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out)
     // Every node in the surface's block: a reader needs no more to place the elements.
     int64_t n = m.vertex_count();
     out += "$Nodes\n";
-    put_line(out, {1, n, n > 0 ? 1 : 0, n});
-    put_line(out, {2, 1, 0, n});
-    for (int64_t i = 1; i <= n; ++i) put_line(out, {i});
+    append_integer_line(out, {1, n, n > 0 ? 1 : 0, n});
+    append_integer_line(out, {2, 1, 0, n});
+    for (int64_t i = 1; i <= n; ++i) append_integer_line(out, {i});
     for (Vec2 p : m.vertices) append_planar_point(out, p.x, p.y);
     out += "$EndNodes\n";
 
@@ -116,17 +106,17 @@ void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out)
     for (std::size_t i = 0; i < edges.size(); ++i)
         if (i == 0 || edges[i].curve != edges[i - 1].curve) ++blocks;
     out += "$Elements\n";
-    put_line(out, {blocks, count, count > 0 ? 1 : 0, count});
+    append_integer_line(out, {blocks, count, count > 0 ? 1 : 0, count});
     int64_t tag = 0;
     for (std::size_t i = 0; i < edges.size();) {
         std::size_t j = i;
         while (j < edges.size() && edges[j].curve == edges[i].curve) ++j;
-        put_line(out, {1, edges[i].curve, kLine, int64_t(j - i)});
-        for (; i < j; ++i) put_line(out, {++tag, edges[i].a + 1, edges[i].b + 1});
+        append_integer_line(out, {1, edges[i].curve, kLine, int64_t(j - i)});
+        for (; i < j; ++i) append_integer_line(out, {++tag, edges[i].a + 1, edges[i].b + 1});
     }
-    put_line(out, {2, 1, kTriangle, m.triangle_count()});
+    append_integer_line(out, {2, 1, kTriangle, m.triangle_count()});
     for (int32_t t = 0; t < m.triangle_count(); ++t)
-        put_line(out, {++tag, m.triangles[3 * t] + 1, m.triangles[3 * t + 1] + 1,
+        append_integer_line(out, {++tag, m.triangles[3 * t] + 1, m.triangles[3 * t + 1] + 1,
                        m.triangles[3 * t + 2] + 1});
     out += "$EndElements\n";
 }

@@ -1,9 +1,9 @@
 // Gmsh MSH 4.1 ASCII writer of the block-structured quad mesh: a surface per block, a curve per loop and feature.
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 
 #include "io/quad_files.hpp"
+#include "io/groups.hpp"
 #include "io/text.hpp"
 
 namespace crossblock {
@@ -11,16 +11,6 @@ namespace crossblock {
 namespace {
 
 constexpr int kLine = 1, kQuad = 3;  // MSH element types
-
-void put_line(std::pmr::string& out, std::initializer_list<int64_t> values) {
-    bool first = true;
-    for (int64_t v : values) {
-        if (!first) out += ' ';
-        first = false;
-        append_integer(out, v);
-    }
-    out += '\n';
-}
 
 // The bounding box of some points as "x0 y0 0 x1 y1 0 ", the entities' line wants it.
 struct Box {
@@ -36,28 +26,6 @@ struct Box {
         }
     }
 };
-
-// Items grouped by a key in [0, keys), in their order within a group (a counting sort:
-// std::stable_sort would take its buffer from the global heap). start[k] .. start[k + 1]
-// index the items of key k in `order`.
-struct Groups {
-    Vector<int32_t> start, order;
-    explicit Groups(std::pmr::memory_resource* r) : start(r), order(r) {}
-};
-
-template <class KeyOf>
-Groups group_by(int32_t items, int32_t keys, KeyOf&& key_of, std::pmr::memory_resource* r) {
-    Groups g(r);
-    g.start.assign(std::size_t(keys) + 1, 0);
-    for (int32_t i = 0; i < items; ++i)
-        if (int32_t k = key_of(i); k >= 0) ++g.start[std::size_t(k) + 1];
-    for (std::size_t k = 1; k < g.start.size(); ++k) g.start[k] += g.start[k - 1];
-    Vector<int32_t> next(g.start.begin(), g.start.end() - 1, r);
-    g.order.assign(std::size_t(g.start.back()), -1);
-    for (int32_t i = 0; i < items; ++i)
-        if (int32_t k = key_of(i); k >= 0) g.order[std::size_t(next[std::size_t(k)]++)] = i;
-    return g;
-}
 
 // The mesh edges along an arc on a loop or feature: consecutive vertices of the arc, those of
 // no length (both ends one vertex, where a side collapsed) left out.
@@ -83,7 +51,7 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
     };
     const Groups curve_arcs = group_by(arcs, curves, curve_of, r);
     const Groups block_quads = group_by(m.quad_count(), blocks, [&](int32_t q) { return m.quad_block[std::size_t(q)]; }, r);
-    auto quads_of = [&](int32_t b) { return block_quads.start[std::size_t(b) + 1] - block_quads.start[std::size_t(b)]; };
+    auto quads_of = [&](int32_t b) { return block_quads.size(b); };
     Vector<int32_t> curve_lines(std::size_t(curves), 0, r);
     for (int32_t c = 0; c < curves; ++c)
         for (int32_t i = curve_arcs.start[std::size_t(c)]; i < curve_arcs.start[std::size_t(c) + 1]; ++i)
@@ -114,14 +82,14 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
     out += "$EndPhysicalNames\n";
 
     out += "$Entities\n";
-    put_line(out, {0, curves, surfaces, 0});
+    append_integer_line(out, {0, curves, surfaces, 0});
     for (int32_t c = 0; c < curves; ++c) {
         Box box;
         for (Vec2 p : c < loops ? d.loops[std::size_t(c)].points : d.features[std::size_t(c - loops)].points) box.add(p);
         append_integer(out, c + 1);
         out += ' ';
         box.put(out);
-        put_line(out, {1, c + 1, 0});  // one physical tag, no bounding points
+        append_integer_line(out, {1, c + 1, 0});  // one physical tag, no bounding points
     }
     for (int32_t b = 0; b < blocks; ++b) {
         if (quads_of(b) == 0) continue;
@@ -132,7 +100,7 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
         append_integer(out, b + 1);
         out += ' ';
         box.put(out);
-        put_line(out, {1, b + 1, 0});  // one physical tag; the bounding curves are not needed to read the mesh
+        append_integer_line(out, {1, b + 1, 0});  // one physical tag; the bounding curves are not needed to read the mesh
     }
     out += "$EndEntities\n";
 
@@ -145,10 +113,10 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
     const int64_t n = int64_t(m.vertices.size());
     const bool nodes_written = n > 0 && node_dim > 0;
     out += "$Nodes\n";
-    put_line(out, {nodes_written ? 1 : 0, nodes_written ? n : 0, nodes_written ? 1 : 0, nodes_written ? n : 0});
+    append_integer_line(out, {nodes_written ? 1 : 0, nodes_written ? n : 0, nodes_written ? 1 : 0, nodes_written ? n : 0});
     if (nodes_written) {
-        put_line(out, {node_dim, node_entity, 0, n});
-        for (int64_t i = 1; i <= n; ++i) put_line(out, {i});
+        append_integer_line(out, {node_dim, node_entity, 0, n});
+        for (int64_t i = 1; i <= n; ++i) append_integer_line(out, {i});
         for (Vec2 p : m.vertices) append_planar_point(out, p.x, p.y);
     }
     out += "$EndNodes\n";
@@ -159,20 +127,20 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
         count += lines;
     }
     out += "$Elements\n";
-    put_line(out, {element_blocks, count, count > 0 ? 1 : 0, count});
+    append_integer_line(out, {element_blocks, count, count > 0 ? 1 : 0, count});
     int64_t tag = 0;
     for (int32_t c = 0; c < curves; ++c) {
         if (curve_lines[std::size_t(c)] == 0) continue;
-        put_line(out, {1, c + 1, kLine, curve_lines[std::size_t(c)]});
+        append_integer_line(out, {1, c + 1, kLine, curve_lines[std::size_t(c)]});
         for (int32_t i = curve_arcs.start[std::size_t(c)]; i < curve_arcs.start[std::size_t(c) + 1]; ++i)
-            arc_edges(m, curve_arcs.order[std::size_t(i)], [&](int32_t a, int32_t b) { put_line(out, {++tag, a + 1, b + 1}); });
+            arc_edges(m, curve_arcs.order[std::size_t(i)], [&](int32_t a, int32_t b) { append_integer_line(out, {++tag, a + 1, b + 1}); });
     }
     for (int32_t b = 0; b < blocks; ++b) {
         if (quads_of(b) == 0) continue;
-        put_line(out, {2, b + 1, kQuad, quads_of(b)});
+        append_integer_line(out, {2, b + 1, kQuad, quads_of(b)});
         for (int32_t i = block_quads.start[std::size_t(b)]; i < block_quads.start[std::size_t(b) + 1]; ++i) {
             const int32_t* q = m.quads.data() + 4 * std::size_t(block_quads.order[std::size_t(i)]);
-            put_line(out, {++tag, q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1});
+            append_integer_line(out, {++tag, q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1});
         }
     }
     out += "$EndElements\n";

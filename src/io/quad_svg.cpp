@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/groups.hpp"
 #include "io/svg.hpp"
+#include "io/svg_picture.hpp"
 
 namespace crossblock {
 
@@ -13,32 +15,7 @@ namespace {
 // tens of megabytes that no viewer shows usefully.
 constexpr int32_t kMaxDrawnQuads = 200000;
 
-constexpr double kWidth = 800;  // pixels across the domain: svg.cpp's pictures, so that they overlay
-constexpr double kMargin = 20;
-
-// Maps domain coordinates onto the picture, as svg.cpp's Frame does (y grows downwards in SVG).
-struct Frame {
-    double x0 = 0, y1 = 0, scale = 1;
-    double width = kWidth, height = kWidth;
-
-    explicit Frame(const Domain& d) {
-        double xa = HUGE_VAL, ya = HUGE_VAL, xb = -HUGE_VAL, yb = -HUGE_VAL;
-        for (const Loop& l : d.loops)
-            for (Vec2 p : l.points) {
-                xa = std::min(xa, p.x); xb = std::max(xb, p.x);
-                ya = std::min(ya, p.y); yb = std::max(yb, p.y);
-            }
-        double span = std::max(xb - xa, yb - ya);
-        if (!(span > 0)) span = 1;
-        scale = kWidth / span;
-        x0 = xa;
-        y1 = yb;
-        width = (xb - xa) * scale + 2 * kMargin;
-        height = (yb - ya) * scale + 2 * kMargin;
-    }
-    double x(Vec2 p) const { return kMargin + (p.x - x0) * scale; }
-    double y(Vec2 p) const { return kMargin + (y1 - p.y) * scale; }
-};
+using Frame = SvgFrame;
 
 void put_point(std::pmr::string& out, const char* format, const Frame& f, Vec2 p) {
     char buffer[64];
@@ -46,37 +23,19 @@ void put_point(std::pmr::string& out, const char* format, const Frame& f, Vec2 p
     out += buffer;
 }
 
-void open_picture(std::pmr::string& out, const Frame& f, const Domain& d, int32_t quads, bool outlines_only) {
-    char buffer[320];
-    std::snprintf(buffer, sizeof buffer,
-                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                  "viewBox=\"0 0 %.0f %.0f\">\n<title>crossblock quad mesh, %d quads%s: ",
-                  f.width, f.height, f.width, f.height, int(quads),
-                  outlines_only ? ", too many to draw each: the blocks' outlines only" : "");
-    out += buffer;
-    for (char c : d.name) {
-        if (c == '<') out += "&lt;";
-        else if (c == '&') out += "&amp;";
-        else out += c;
-    }
-    out += "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-}
-
 // Each quad a polygon in its block's colour, block by block (a group per block carries the
-// colour, so a quad costs only its points). block_order holds the quads grouped by block,
-// block_start[b] .. block_start[b + 1] those of block b.
-void draw_quads(std::pmr::string& out, const Frame& f, const QuadMesh& m, const Vector<int32_t>& block_start,
-                const Vector<int32_t>& block_order) {
+// colour, so a quad costs only its points).
+void draw_quads(std::pmr::string& out, const Frame& f, const QuadMesh& m, const Groups& block_quads) {
     out += "<g stroke=\"#6f7b88\" stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
-    for (std::size_t b = 0; b + 1 < block_start.size(); ++b) {
-        if (block_start[b] == block_start[b + 1]) continue;
+    for (int32_t b = 0; b + 1 < int32_t(block_quads.start.size()); ++b) {
+        if (block_quads.size(b) == 0) continue;
         char colour[8], buffer[96];
         svg_block_colour(int32_t(b), colour);
-        std::snprintf(buffer, sizeof buffer, "<g fill=\"%s\"><title>block %zu, %d quads</title>\n", colour, b,
-                      int(block_start[b + 1] - block_start[b]));
+        std::snprintf(buffer, sizeof buffer, "<g fill=\"%s\"><title>block %d, %d quads</title>\n", colour, int(b),
+                      int(block_quads.size(b)));
         out += buffer;
-        for (int32_t i = block_start[b]; i < block_start[b + 1]; ++i) {
-            const int32_t* q = m.quads.data() + 4 * std::size_t(block_order[std::size_t(i)]);
+        for (int32_t i = block_quads.start[std::size_t(b)]; i < block_quads.start[std::size_t(b) + 1]; ++i) {
+            const int32_t* q = m.quads.data() + 4 * std::size_t(block_quads.order[std::size_t(i)]);
             out += "<polygon points=\"";
             for (int k = 0; k < 4; ++k) put_point(out, k == 0 ? "%.2f,%.2f" : " %.2f,%.2f", f, m.vertices[std::size_t(q[k])]);
             out += "\"/>\n";
@@ -88,9 +47,9 @@ void draw_quads(std::pmr::string& out, const Frame& f, const QuadMesh& m, const 
 
 // Each block that has quads as one polygon through the mesh vertices of its arcs.
 void draw_block_outlines(std::pmr::string& out, const Frame& f, const Layout& l, const QuadMesh& m,
-                         const Vector<int32_t>& block_start) {
+                         const Groups& block_quads) {
     for (int32_t b = 0; b < int32_t(l.blocks.size()); ++b) {
-        const int32_t quads = block_start[std::size_t(b) + 1] - block_start[std::size_t(b)];
+        const int32_t quads = block_quads.size(b);
         if (quads == 0) continue;
         const LayoutBlock& block = l.blocks[std::size_t(b)];
         char colour[8], buffer[96];
@@ -154,18 +113,17 @@ void write_quadmesh_svg(const Domain& d, const Layout& l, const QuadMesh& m, std
     std::pmr::memory_resource* r = out.get_allocator().resource();
     Vector<int32_t> valence(m.vertices.size(), 0, r);
     for (int32_t v : m.quads) ++valence[std::size_t(v)];
-    // The quads grouped by block, in quad order within each (a counting sort: no heap buffer).
-    Vector<int32_t> block_start(l.blocks.size() + 1, 0, r), block_order(std::size_t(m.quad_count()), 0, r);
-    for (int32_t b : m.quad_block) ++block_start[std::size_t(b) + 1];
-    for (std::size_t b = 1; b < block_start.size(); ++b) block_start[b] += block_start[b - 1];
-    Vector<int32_t> next(block_start.begin(), block_start.end() - 1, r);
-    for (int32_t q = 0; q < m.quad_count(); ++q) block_order[std::size_t(next[std::size_t(m.quad_block[std::size_t(q)])]++)] = q;
+    const Groups block_quads =
+        group_by(m.quad_count(), int32_t(l.blocks.size()), [&](int32_t q) { return m.quad_block[std::size_t(q)]; }, r);
     const bool outlines_only = m.quad_count() > kMaxDrawnQuads;
 
     Frame f(d);
-    open_picture(out, f, d, m.quad_count(), outlines_only);
-    if (outlines_only) draw_block_outlines(out, f, l, m, block_start);
-    else draw_quads(out, f, m, block_start, block_order);
+    char title[96];
+    std::snprintf(title, sizeof title, "quad mesh, %d quads%s", int(m.quad_count()),
+                  outlines_only ? ", too many to draw each: the blocks' outlines only" : "");
+    open_svg_picture(out, f, title, d);
+    if (outlines_only) draw_block_outlines(out, f, l, m, block_quads);
+    else draw_quads(out, f, m, block_quads);
     auto on_domain = [](const LayoutArc& a) { return a.kind == ArcKind::boundary || a.kind == ArcKind::feature; };
     draw_arcs(out, f, l, m, [&](const LayoutArc& a) { return !on_domain(a); }, "stroke=\"#2a2a2a\" stroke-width=\"1.1\"");
     draw_arcs(out, f, l, m, on_domain, "stroke=\"#000000\" stroke-width=\"2\"");

@@ -6,38 +6,15 @@
 #include <cstdio>
 
 #include "core/constants.hpp"
+#include "io/svg_picture.hpp"
 
 namespace crossblock {
 
 namespace {
 
-constexpr double kWidth = 800;   // pixels across the domain
-constexpr double kMargin = 20;
-constexpr double kLabelSize = kWidth / 80;  // font size of the division labels: small, still readable
+constexpr double kLabelSize = kSvgWidth / 80;  // font size of the division labels: small, still readable
 
-// Maps domain coordinates onto the picture.
-struct Frame {
-    double x0 = 0, y1 = 0, scale = 1;
-    double width = kWidth, height = kWidth;
-
-    explicit Frame(const Domain& d) {
-        double xa = HUGE_VAL, ya = HUGE_VAL, xb = -HUGE_VAL, yb = -HUGE_VAL;
-        for (const Loop& l : d.loops)
-            for (Vec2 p : l.points) {
-                xa = std::min(xa, p.x); xb = std::max(xb, p.x);
-                ya = std::min(ya, p.y); yb = std::max(yb, p.y);
-            }
-        double span = std::max(xb - xa, yb - ya);
-        if (!(span > 0)) span = 1;
-        scale = kWidth / span;
-        x0 = xa;
-        y1 = yb;
-        width = (xb - xa) * scale + 2 * kMargin;
-        height = (yb - ya) * scale + 2 * kMargin;
-    }
-    double x(Vec2 p) const { return kMargin + (p.x - x0) * scale; }
-    double y(Vec2 p) const { return kMargin + (y1 - p.y) * scale; }
-};
+using Frame = SvgFrame;
 
 void put(std::pmr::string& out, const char* format, double a, double b) {
     char buffer[64];
@@ -55,21 +32,6 @@ void polyline(std::pmr::string& out, const Frame& f, const Vector<Vec2>& points,
 const char* corner_colour(int32_t n) {
     static const char* const colours[] = {"#d62728", "#ff7f0e", "#7f7f7f", "#1f77b4", "#9467bd"};
     return colours[std::clamp(n, 0, 4)];
-}
-
-void open_picture(std::pmr::string& out, const Frame& f, const char* what, const Domain& d) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer,
-                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                  "viewBox=\"0 0 %.0f %.0f\">\n<title>crossblock %s: ",
-                  f.width, f.height, f.width, f.height, what);
-    out += buffer;
-    for (char c : d.name) {
-        if (c == '<') out += "&lt;";
-        else if (c == '&') out += "&amp;";
-        else out += c;
-    }
-    out += "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 }
 
 // Loops (filled, holes left empty), then features over them.
@@ -353,24 +315,9 @@ void draw_layout_nodes(std::pmr::string& out, const Frame& f, const CrossField& 
 
 }  // namespace
 
-// Hues a golden angle apart never repeat, and any few consecutive blocks (often neighbours)
-// get far-apart hues.
-void svg_block_colour(int32_t i, char (&hex)[8]) {
-    double h = std::fmod(137.50776405003785 * i, 360.0) / 60.0;  // sector of the colour wheel
-    double s = 0.65, l = 0.82;
-    double c = (1 - std::fabs(2 * l - 1)) * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = l - c / 2;
-    double rgb[3] = {0, 0, 0};
-    int sector = int(h) % 6;
-    const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
-    const double parts[3] = {c, x, 0};
-    for (int k = 0; k < 3; ++k) rgb[k] = parts[order[sector][k]];
-    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", int(std::lround((rgb[0] + m) * 255)),
-                  int(std::lround((rgb[1] + m) * 255)), int(std::lround((rgb[2] + m) * 255)));
-}
-
 void write_geometry_svg(const Domain& d, std::pmr::string& out) {
     Frame f(d);
-    open_picture(out, f, "geometry", d);
+    open_svg_picture(out, f, "geometry", d);
     draw_domain(out, f, d, "#e8f0fa");
     draw_corners(out, f, d);
     out += "</svg>\n";
@@ -378,7 +325,7 @@ void write_geometry_svg(const Domain& d, std::pmr::string& out) {
 
 void write_trimesh_svg(const Domain& d, const TriMesh& m, std::pmr::string& out) {
     Frame f(d);
-    open_picture(out, f, "triangulation", d);
+    open_svg_picture(out, f, "triangulation", d);
     draw_domain(out, f, d, "#f4f7fb");
     draw_triangles(out, f, m, "#8fa3b8");
     draw_domain(out, f, d, "none");  // the loops and features again, on top of the mesh
@@ -388,7 +335,7 @@ void write_trimesh_svg(const Domain& d, const TriMesh& m, std::pmr::string& out)
 
 void write_field_svg(const Domain& d, const TriMesh& m, const CrossField& field, std::pmr::string& out) {
     Frame f(d);
-    open_picture(out, f, "cross-field", d);
+    open_svg_picture(out, f, "cross-field", d);
     draw_domain(out, f, d, "#f4f7fb");
     if (m.vertex_count() <= kFieldSvgMaxCrosses) draw_triangles(out, f, m, "#d5dde6");
     draw_domain(out, f, d, "none");
@@ -401,7 +348,7 @@ void write_field_svg(const Domain& d, const TriMesh& m, const CrossField& field,
 void write_layout_svg(const Domain& d, const TriMesh&, const CrossField& field, const Layout& l,
                       const Divisions* divisions, std::pmr::string& out) {
     Frame f(d);
-    open_picture(out, f, divisions ? "divisions" : "layout", d);
+    open_svg_picture(out, f, divisions ? "divisions" : "layout", d);
     draw_blocks(out, f, l);
     if (divisions) draw_transition_blocks(out, f, l, *divisions);
     // An arc of no division (a collapsed thin block) is drawn dashed, whatever it lies on.

@@ -35,9 +35,6 @@ void write_field_svg(const Domain& domain, const TriMesh& mesh, const CrossField
 void write_layout_svg(const Domain& domain, const TriMesh& mesh, const CrossField& field, const Layout& layout,
                       const Divisions* divisions, std::pmr::string& out);
 
-// The light colour of layout block i, "#rrggbb" (and its NUL), in every picture of blocks.
-void svg_block_colour(int32_t i, char (&hex)[8]);
-
 // The quad mesh: each quad a polygon filled in its block's colour (the layout picture's),
 // quad edges thin, block boundaries (the layout's arcs) darker, loops and features black and
 // thicker, irregular interior vertices as dots (3-valent blue, 5-valent red, others black).

@@ -2,6 +2,7 @@
 #pragma once
 #include <charconv>
 #include <cstdint>
+#include <initializer_list>
 #include <memory_resource>
 #include <string>
 
@@ -17,6 +18,17 @@ inline void append_integer(std::pmr::string& out, int64_t v) {
     char buffer[24];
     auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
     out.append(buffer, result.ptr);
+}
+
+// Integers separated by spaces, then a newline: a line of the MSH files.
+inline void append_integer_line(std::pmr::string& out, std::initializer_list<int64_t> values) {
+    bool first = true;
+    for (int64_t v : values) {
+        if (!first) out += ' ';
+        first = false;
+        append_integer(out, v);
+    }
+    out += '\n';
 }
 
 // "x y 0\n": a point of the plane as the 3-D files want it.
