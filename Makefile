@@ -23,6 +23,7 @@ LIB      := $(BUILD)/libcrossblock.a
 CLI      := $(BUILD)/crossblock
 UNIT_SRC := $(sort $(wildcard tests/*.cpp))
 UNIT     := $(BUILD)/tests/unit
+UNIT_OBJ := $(UNIT_SRC:%.cpp=$(BUILD)/obj/%.o)
 CAPI_C   := $(BUILD)/tests/c_api
 ZERO     := $(BUILD)/tests/zero_alloc
 REPLAY   := $(BUILD)/tests/fuzz_replay
@@ -66,9 +67,11 @@ doctest:
 	  { echo "could not install doctest-dev; install it (Debian: apt-get install doctest-dev)"; exit 1; }; \
 	fi
 
-$(UNIT): $(UNIT_SRC) $(LIB) | doctest
+# A test file an object, so that make -j compiles them side by side.
+$(UNIT_OBJ): | doctest
+$(UNIT): $(UNIT_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CXX) $(ALLCXX) $(UNIT_SRC) $(LIB) -o $@
+	$(CXX) $(CXXFLAGS) $(UNIT_OBJ) $(LIB) -o $@
 
 # The header is compiled as strict C99, then a C program calls the API.
 $(CAPI_C): tests/c/c_api.c include/crossblock.h $(LIB)
@@ -169,10 +172,16 @@ demo: $(CLI)
 
 FUZZ_CXX := clang++
 FUZZ_FLAGS := -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Iinclude -Isrc
-fuzz: $(BUILD)/fuzz/fuzz_geometry
-$(BUILD)/fuzz/fuzz_geometry: fuzz/fuzz_geometry.cpp $(LIB_SRC) $(wildcard src/*/*.hpp)
+# The library instrumented a file an object (make -j compiles them side by side), then linked
+# with the target and libFuzzer's main.
+FUZZ_OBJ := $(LIB_SRC:%.cpp=$(BUILD)/fuzz/obj/%.o)
+$(BUILD)/fuzz/obj/%.o: %.cpp
 	@mkdir -p $(dir $@)
-	$(FUZZ_CXX) $(FUZZ_FLAGS) fuzz/fuzz_geometry.cpp $(LIB_SRC) -o $@
+	$(FUZZ_CXX) $(FUZZ_FLAGS) -MMD -MP -c $< -o $@
+fuzz: $(BUILD)/fuzz/fuzz_geometry
+$(BUILD)/fuzz/fuzz_geometry: fuzz/fuzz_geometry.cpp $(FUZZ_OBJ)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CXX) $(FUZZ_FLAGS) fuzz/fuzz_geometry.cpp $(FUZZ_OBJ) -o $@
 	@echo "run: $@ -dict=fuzz/geometry.dict fuzz/corpus"
 
 # --- install -----------------------------------------------------------------------------
@@ -191,4 +200,4 @@ install: $(LIB) $(CLI)
 clean:
 	rm -rf $(BUILD)
 
--include $(LIB_OBJ:.o=.d)
+-include $(LIB_OBJ:.o=.d) $(UNIT_OBJ:.o=.d) $(FUZZ_OBJ:.o=.d)

@@ -2,6 +2,7 @@
 #include "quad/quad_smooth.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "quad/mesh_stage.hpp"
@@ -240,36 +241,64 @@ private:
         return b > a ? sum / (b - a) : 0;
     }
 
-    // A compass search on v's position for the best Score: eight directions at a step that
-    // halves when none of them helps. Returns whether v moved.
-    bool optimise_vertex(int32_t v, double threshold) {
-        if (!movable(v)) return false;
+    // Direction d of n (8 or 16) round the compass, from a table: the searches ask for them
+    // millions of times.
+    static Vec2 compass_direction(int32_t n, int32_t d) {
+        static const std::array<Vec2, 16> eight = directions_round(8), sixteen = directions_round(16);
+        return n == 8 ? eight[std::size_t(d)] : sixteen[std::size_t(d)];
+    }
+
+    static std::array<Vec2, 16> directions_round(int32_t n) {
+        std::array<Vec2, 16> table{};
+        for (int32_t d = 0; d < n; ++d) {
+            const double angle = 2 * kPi / n * d;
+            table[std::size_t(d)] = {std::cos(angle), std::sin(angle)};
+        }
+        return table;
+    }
+
+    // A compass search on v's position: `directions` directions at a step that starts at a
+    // quarter of v's mean edge and halves when none of them gives a better value
+    // (better(a, b): a beats b), until it is stop_fraction of that or after `iterations`. v
+    // ends at the best place found; returns its value, and in *moved whether it moved.
+    template <class Value, class Evaluate, class Better>
+    Value compass_search(int32_t v, int32_t directions, double stop_fraction, int32_t iterations, Evaluate&& evaluate,
+                         Better&& better, bool* moved) {
         double step = 0.25 * mean_edge(v);
-        const double stop = 1e-3 * step;
+        const double stop = stop_fraction * step;
         Vec2& p = mesh_.vertices[std::size_t(v)];
-        Score current = local_score(v, threshold);
-        bool moved = false;
+        Value current = evaluate();
         double best_s = s_[std::size_t(v)];
-        for (int32_t iteration = 0; iteration < 60 && step > stop; ++iteration) {
+        *moved = false;
+        for (int32_t iteration = 0; iteration < iterations && step > stop; ++iteration) {
             const Vec2 from = p;
             Vec2 best_at = from;
-            Score best = current;
-            for (int32_t d = 0; d < 8; ++d) {
-                const double angle = kPi / 4 * d;
+            Value best = current;
+            for (int32_t d = 0; d < directions; ++d) {
                 double s = 0;
-                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)}, &s);
-                const Score score = local_score(v, threshold);
-                if (score.better_than(best)) best = score, best_at = p, best_s = s;
+                p = constrained(v, from + step * compass_direction(directions, d), &s);
+                const Value value = evaluate();
+                if (better(value, best)) best = value, best_at = p, best_s = s;
             }
             p = best_at;
             if (best_at == from) {
                 step *= 0.5;
             } else {
                 current = best;
-                moved = true;
+                *moved = true;
             }
         }
-        if (moved) place(v, p, best_s);
+        if (*moved) place(v, p, best_s);
+        return current;
+    }
+
+    // The best Score round v by a compass search of eight directions. Returns whether v moved.
+    bool optimise_vertex(int32_t v, double threshold) {
+        if (!movable(v)) return false;
+        bool moved = false;
+        compass_search<Score>(
+            v, 8, 1e-3, 60, [&] { return local_score(v, threshold); },
+            [](const Score& a, const Score& b) { return a.better_than(b); }, &moved);
         return moved;
     }
 
@@ -349,39 +378,16 @@ private:
         }
     }
 
-    // A compass search on v's position for the largest least scaled Jacobian of the quads
-    // round v (each of their four corners): sixteen directions, a step that halves when none
-    // of them helps. The quads beyond v do not change, so the mesh's least value never drops.
-    // Returns the gain.
+    // The largest least scaled Jacobian of the quads round v (each of their four corners), by
+    // a compass search of sixteen directions. The quads beyond v do not change, so the mesh's
+    // least value never drops. Returns the gain.
     double maximise_worst(int32_t v) {
         if (!movable(v)) return 0;
-        double step = 0.25 * mean_edge(v);
-        const double stop = 1e-4 * step;
-        Vec2& p = mesh_.vertices[std::size_t(v)];
         const double start = local_worst(v);
-        double current = start, best_s = s_[std::size_t(v)];
         bool moved = false;
-        for (int32_t iteration = 0; iteration < 80 && step > stop; ++iteration) {
-            const Vec2 from = p;
-            Vec2 best_at = from;
-            double best = current;
-            for (int32_t d = 0; d < 16; ++d) {
-                const double angle = kPi / 8 * d;
-                double s = 0;
-                p = constrained(v, from + step * Vec2{std::cos(angle), std::sin(angle)}, &s);
-                const double worst = local_worst(v);
-                if (worst > best + 1e-12) best = worst, best_at = p, best_s = s;
-            }
-            p = best_at;
-            if (best_at == from) {
-                step *= 0.5;
-            } else {
-                current = best;
-                moved = true;
-            }
-        }
-        if (moved) place(v, p, best_s);
-        return current - start;
+        const double best = compass_search<double>(
+            v, 16, 1e-4, 80, [&] { return local_worst(v); }, [](double a, double b) { return a > b + 1e-12; }, &moved);
+        return best - start;
     }
 
     // Max-min passes: the movable vertices round quads below polish_below, worst first, each
