@@ -4,44 +4,43 @@
 // with a 4 x 4 grid of round holes) at about 100k, 1M and 4M triangles; prints a table, asserts
 // nothing.
 //
-// Build: make BUILD=build-d build-d/bench/mesh
-// Run:   build-d/bench/mesh              100k then 1M triangles
-//        build-d/bench/mesh 4m           100k, 1M, then 4M
-//        build-d/bench/mesh N [N ...]    just these triangle counts (250000, 300k, 2.5m, 4e6 ...)
-//        build-d/bench/mesh --quick      a ~5k-triangle smoke run
-// Run it alone, in the foreground, e.g. `timeout 600 build-d/bench/mesh`: the machine's speed is
+// Build: make build/bench/mesh
+// Run:   build/bench/mesh              100k then 1M triangles
+//        build/bench/mesh 4m           100k, 1M, then 4M
+//        build/bench/mesh N [N ...]    just these triangle counts (250000, 300k, 2.5m, 4e6 ...)
+//        build/bench/mesh --quick      a ~5k-triangle smoke run
+// Run it alone, in the foreground, e.g. `timeout 600 build/bench/mesh`: the machine's speed is
 // the measurement.
 //
 // The size h is set from the wanted triangle count by a ~20k-triangle probe (triangles per
 // area / (sqrt(3)/4 h^2)); the round holes keep the singularities few (tens, whatever h), so the
-// layout stays cheap. A run whose mesh stage fails (CB_ERR_STAGE, ~1% of domains) is retried at
-// h * 1.01, then h * 0.99, ... (the h used is printed). An output call that fails prints n/a and
-// its message (the quad mesh writers were being written alongside; all five ran for the figures).
+// layout stays cheap. A run whose mesh stage fails (CB_ERR_STAGE) is retried at h * 1.01, then
+// h * 0.99, ... (the h used is printed). An output call that fails prints n/a and its message.
 //
-// Measured 2026-12-15, `timeout 600 build-d/bench/mesh 4m` (2 min 23 s in all), on the 2-core
-// machine shared with other builds (load 6-7: the bench got ~40% of a core, so the wall times
-// are ~2.5x the CPU times; the cpu rows are the steadier figures). ms are wall clock, cpu in ():
+// Measured 2026-12-15 at 065bb78, `timeout 600 build/bench/mesh 4m` (about 70 s in all), the
+// 2-core machine otherwise idle. ms are wall clock (CPU time the same within 1%):
 //   triangles (h)              101,856 (0.016917)   1,027,094 (0.0053495)  4,117,780 (0.0026748)
 //   singularities / blocks     64 / 96              64 / 100               64 / 99
 //   quads (min scaled Jac.)    39,178 (0.498)       363,328 (0.511)        1,541,234 (0.452)
-//   parse                      0.8 (0.8)            9.9 (1.9)              2.4 (2.5)
-//   triangulate                200 (73)             1,826 (700)            7,022 (2,760)
-//   field                      319 (135)            4,143 (1,646)          18,929 (7,935)
-//   layout                     233 (100)            839 (328)              1,146 (515)
-//   divisions                  8 (5)                13 (5)                 9 (4)
-//   mesh                       1,070 (429)          31,365 (12,298)        63,857 (29,987)
-//   pipeline (parse+decompose) 1,832                38,201                 90,967
-//   msh text + write           60 + 12 (3.0 MB)     671 + 106 (29 MB)      2,487 + 409 (129 MB)
-//   vtk                        105 + 13 (3.7 MB)    845 + 145 (35 MB)      3,215 + 522 (153 MB)
-//   plot3d                     49 + 3 (1.6 MB)      339 + 54 (14 MB)       1,337 + 218 (59 MB)
-//   connectivity               4 + 0.3              22 + 0.2               37 + 0.3
-//   svg                        261 + 25 (3.0 MB)    61 + 1 (0.6 MB)        190 + 6 (1.3 MB)
-//   total                      2,397                40,609                 99,964
-//   arena peak B/triangle      466 (806 w/ outputs) 352 (551)              351 (548)
-//   quads per second           21,384               9,511                  16,943
-// The mesh stage is the bottleneck at every size (58%, 82%, 70% of the pipeline), then the
-// field. Its CPU cost per quad is 11 us at 100k, 34 us at 1M, 19 us at 4M (20 smoothing sweeps,
-// no repair rounds in each): not a simple function of the size.
+//   parse                      1.1                  2.3                    3.3
+//   triangulate                82                   778                    3,037
+//   field                      151                  1,618                  7,246
+//   layout                     117                  343                    611
+//   divisions                  5                    4                      5
+//   mesh                       437                  14,347                 32,177
+//   pipeline (parse+decompose) 793                  17,093                 43,079
+//   msh text + write           37 + 11 (3.0 MB)     302 + 105 (29 MB)      1,441 + 407 (129 MB)
+//   vtk                        47 + 8 (3.7 MB)      396 + 77 (35 MB)       2,187 + 294 (153 MB)
+//   plot3d                     20 + 4 (1.6 MB)      146 + 25 (14 MB)       801 + 96 (59 MB)
+//   connectivity               4 + 0.2              10 + 0.2               29 + 0.2
+//   svg                        98 + 7 (3.0 MB)      37 + 1 (0.6 MB)        128 + 5 (1.3 MB)
+//   total                      1,037                18,276                 48,789
+//   arena peak B/triangle      467 (790 w/ outputs) 352 (551)              351 (548)
+//   quads per second           49,439               21,256                 35,777
+// The mesh stage is the bottleneck at every size (55%, 84%, 75% of the pipeline), then the
+// field. Its cost per quad is 11 us at 100k, 39 us at 1M, 21 us at 4M (20 smoothing sweeps, no
+// repair rounds in each): not a simple function of the size; the polish's compass searches
+// (scaled Jacobians round a vertex) are most of it.
 #include <cerrno>
 #include <chrono>
 #include <cmath>

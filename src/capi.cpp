@@ -624,16 +624,20 @@ void layout_stage(cb_result& r, const cb_options& o) {
         throw Failure(Status::cancelled, {}, "cancelled by the progress callback after layout");
 }
 
+DivisionOptions division_options(const cb_options& o) {
+    DivisionOptions d;
+    d.max_nodes = o.max_division_nodes;
+    d.max_seconds = o.max_division_seconds;
+    return d;
+}
+
 // Integer division numbers on the layout's arcs, by exact branch and bound (paper §7). A
 // layout no template set fits is a Failure(Status::stage), never a result.
 void divisions_stage(cb_result& r, const cb_options& o) {
     Clock::time_point start = Clock::now();
     Metric metric(r.geometry->domain, o.size);  // the triangulation's metric, built the same way
-    DivisionOptions d;
-    d.max_nodes = o.max_division_nodes;
-    d.max_seconds = o.max_division_seconds;
     void* p = r.ctx->arena.allocate(sizeof(Divisions), alignof(Divisions));
-    r.divisions = new (p) Divisions(compute_divisions(*r.layout, metric, d, &r.ctx->arena));
+    r.divisions = new (p) Divisions(compute_divisions(*r.layout, metric, division_options(o), &r.ctx->arena));
     r.stage = CB_STAGE_DIVISIONS;
     r.divisions_ms = ms_since(start);
     if (!progress(o, CB_STAGE_DIVISIONS, 1.0))
@@ -647,13 +651,10 @@ void mesh_stage(cb_result& r, const cb_options& o) {
     Metric metric(r.geometry->domain, o.size);
     MeshOptions m;
     m.smoothing_sweeps = o.mesh_smoothing_sweeps;
-    void* p = r.ctx->arena.allocate(sizeof(QuadMesh), alignof(QuadMesh));
-    DivisionOptions d;
-    d.max_nodes = o.max_division_nodes;
-    d.max_seconds = o.max_division_seconds;
     // The divisions may be solved again here, without the collapses the mesh cannot lay flat.
+    void* p = r.ctx->arena.allocate(sizeof(QuadMesh), alignof(QuadMesh));
     r.quads = new (p) QuadMesh(
-        mesh_with_sound_collapses(r.geometry->domain, *r.layout, metric, d, m, *r.divisions, &r.ctx->arena));
+        mesh_with_sound_collapses(*r.layout, metric, division_options(o), m, *r.divisions, &r.ctx->arena));
     // The grids' coordinates, so that a caller reads a grid as one array.
     const std::size_t n = r.quads->grid_vertices.size();
     double* xy = static_cast<double*>(r.ctx->arena.allocate(std::max<std::size_t>(n, 1) * 2 * sizeof(double), alignof(double)));

@@ -383,7 +383,7 @@ TEST_CASE("plot3d: a hand-made transition block's six grids are connected to eac
         }
         d.transition.assign(1, 1);
         d.transition_blocks.assign(1, 0);
-        const QuadMesh m = crossblock::compute_quad_mesh(r.domain, l, d, *r.metric, crossblock::MeshOptions{}, &r.arena);
+        const QuadMesh m = crossblock::compute_quad_mesh(l, d, *r.metric, crossblock::MeshOptions{}, &r.arena);
         REQUIRE(m.grids.size() == 6);
         const int64_t runs_before = fig.grid_runs;
         CHECK(file_problems(r.domain, l, m, fig) == "");

@@ -625,9 +625,8 @@ void require_no_inverted_quad(const QuadMesh& mesh) {
             if (scaled_jacobian(mesh, q) <= 0) fail_inverted(mesh, q);
 }
 
-QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Divisions& divisions, const Metric& metric,
-                           const MeshOptions& options, std::pmr::memory_resource* memory) {
-    (void)domain;
+QuadMesh compute_quad_mesh(const Layout& layout, const Divisions& divisions, const Metric& metric, const MeshOptions& options,
+                           std::pmr::memory_resource* memory) {
     QuadMesh mesh = build_quad_mesh(layout, divisions, metric, options, memory);
     require_no_inverted_quad(mesh);
     return mesh;

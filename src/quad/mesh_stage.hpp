@@ -3,7 +3,6 @@
 #include <memory_resource>
 
 #include "divide/divisions.hpp"
-#include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
 #include "layout/layout.hpp"
 #include "quad/quad_mesh.hpp"
@@ -30,8 +29,8 @@ struct MeshOptions {
 //    is not made. Inverted quads from step 3 are untangled first.
 // 5. Quality: scaled Jacobian per quad corner, irregular interior vertices.
 // Throws Failure(Status::stage) if any quad is still inverted: an inverted quad is never output.
-QuadMesh compute_quad_mesh(const Domain& domain, const Layout& layout, const Divisions& divisions,
-                           const Metric& metric, const MeshOptions& options, std::pmr::memory_resource* memory);
+QuadMesh compute_quad_mesh(const Layout& layout, const Divisions& divisions, const Metric& metric,
+                           const MeshOptions& options, std::pmr::memory_resource* memory);
 
 // compute_quad_mesh without the last check: the mesh, inverted quads and all (counted in
 // quality.inverted), for a caller that may mend the divisions and mesh again.

@@ -1,7 +1,9 @@
 // Undoing the collapses next to a mesh's bad quads, and solving the divisions again (sound_collapses.hpp).
 #include "quad/sound_collapses.hpp"
 
-#include <algorithm>
+#include <optional>
+
+#include "core/failure.hpp"
 
 namespace crossblock {
 
@@ -52,10 +54,9 @@ int32_t mark_bad_collapses(const Layout& layout, const Divisions& divisions, con
 
 }  // namespace
 
-QuadMesh mesh_with_sound_collapses(const Domain& domain, const Layout& layout, const Metric& metric,
+QuadMesh mesh_with_sound_collapses(const Layout& layout, const Metric& metric,
                                    const DivisionOptions& division_options, const MeshOptions& options,
                                    Divisions& divisions, std::pmr::memory_resource* memory) {
-    (void)domain;
     QuadMesh mesh = build_quad_mesh(layout, divisions, metric, options, memory);
     std::pmr::vector<uint8_t> keep(layout.arcs.size(), 0, memory);
     int32_t restored = 0;
@@ -63,14 +64,22 @@ QuadMesh mesh_with_sound_collapses(const Domain& domain, const Layout& layout, c
         const int32_t marked =
             mark_bad_collapses(layout, divisions, mesh, options.collapse_min_scaled_jacobian, keep, memory);
         if (marked == 0) break;
-        Divisions again = compute_divisions(layout, metric, division_options, memory, &keep);
-        QuadMesh remeshed = build_quad_mesh(layout, again, metric, options, memory);
+        // With those arcs kept, the templates may have no solution (or none within the search
+        // limits): then the mesh we have is the answer.
+        std::optional<Divisions> again;
+        try {
+            again.emplace(compute_divisions(layout, metric, division_options, memory, &keep));
+        } catch (const Failure& f) {
+            if (f.status() != Status::stage) throw;
+            break;
+        }
+        QuadMesh remeshed = build_quad_mesh(layout, *again, metric, options, memory);
         const bool better = remeshed.quality.inverted < mesh.quality.inverted ||
                             (remeshed.quality.inverted == mesh.quality.inverted &&
                              remeshed.quality.min_scaled_jacobian > mesh.quality.min_scaled_jacobian);
         if (!better) break;
         restored += marked;
-        divisions = std::move(again);
+        divisions = std::move(*again);
         mesh = std::move(remeshed);
         mesh.repair_rounds = round + 1;
     }

@@ -3,7 +3,6 @@
 #include <memory_resource>
 
 #include "divide/divisions.hpp"
-#include "geometry/domain.hpp"
 #include "geometry/metric.hpp"
 #include "layout/layout.hpp"
 #include "quad/mesh_stage.hpp"
@@ -17,9 +16,10 @@ namespace crossblock {
 // options.collapse_min_scaled_jacobian (or inverted) has a merged vertex, the zero arcs that
 // merged it get n >= 1, the divisions are solved again (`divisions` is replaced) and the
 // layout is meshed again; at most options.max_collapse_repairs times, keeping the better
-// mesh (the higher least scaled Jacobian). QuadMesh::restored_arcs and repair_rounds say
+// mesh (the higher least scaled Jacobian); divisions that no longer solve with those arcs
+// kept end the rounds too. QuadMesh::restored_arcs and repair_rounds say
 // what it did. Throws Failure(Status::stage) if the mesh kept still has an inverted quad.
-QuadMesh mesh_with_sound_collapses(const Domain& domain, const Layout& layout, const Metric& metric,
+QuadMesh mesh_with_sound_collapses(const Layout& layout, const Metric& metric,
                                    const DivisionOptions& division_options, const MeshOptions& options,
                                    Divisions& divisions, std::pmr::memory_resource* memory);
 
