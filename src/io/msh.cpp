@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/mesh_files.hpp"
+#include "io/msh_sections.hpp"
 #include "io/text.hpp"
 
 namespace crossblock {
@@ -41,18 +42,6 @@ Vector<TaggedEdge> tagged_edges(const Domain& d, const TriMesh& m, std::pmr::mem
     return edges;
 }
 
-void put_box(std::pmr::string& out, const Vector<Vec2>& points) {
-    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
-    for (Vec2 p : points) {
-        x0 = std::min(x0, p.x); y0 = std::min(y0, p.y);
-        x1 = std::max(x1, p.x); y1 = std::max(y1, p.y);
-    }
-    for (double v : {x0, y0, 0.0, x1, y1, 0.0}) {
-        append_number(out, v);
-        out += ' ';
-    }
-}
-
 }  // namespace
 
 void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out) {
@@ -65,25 +54,14 @@ void write_trimesh_msh(const Domain& d, const TriMesh& m, std::pmr::string& out)
     out += "$PhysicalNames\n";
     append_integer(out, curves + 1);
     out += '\n';
-    for (int32_t i = 0; i < curves; ++i) {
-        out += "1 ";
-        append_integer(out, i + 1);
-        out += i < loops ? " \"loop_" : " \"feature_";
-        append_integer(out, i < loops ? i : i - loops);
-        out += "\"\n";
-    }
+    write_msh_curve_names(d, out);
     out += "2 1 \"domain\"\n$EndPhysicalNames\n";
 
     out += "$Entities\n";
     append_integer_line(out, {0, curves, 1, 0});
-    for (int32_t i = 0; i < curves; ++i) {
-        append_integer(out, i + 1);
-        out += ' ';
-        put_box(out, i < loops ? d.loops[i].points : d.features[i - loops].points);
-        append_integer_line(out, {1, i + 1, 0});  // one physical tag, no bounding points
-    }
+    write_msh_curve_entities(d, out);
     out += "1 ";
-    put_box(out, d.loops[0].points);
+    msh_box(d.loops[0].points).put(out);
     out += "1 1 ";
     append_integer(out, loops);
     for (int32_t i = 0; i < loops; ++i) {

@@ -4,6 +4,7 @@
 
 #include "io/quad_files.hpp"
 #include "io/groups.hpp"
+#include "io/msh_sections.hpp"
 #include "io/text.hpp"
 
 namespace crossblock {
@@ -11,21 +12,6 @@ namespace crossblock {
 namespace {
 
 constexpr int kLine = 1, kQuad = 3;  // MSH element types
-
-// The bounding box of some points as "x0 y0 0 x1 y1 0 ", the entities' line wants it.
-struct Box {
-    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
-    void add(Vec2 p) {
-        x0 = std::min(x0, p.x); y0 = std::min(y0, p.y);
-        x1 = std::max(x1, p.x); y1 = std::max(y1, p.y);
-    }
-    void put(std::pmr::string& out) const {
-        for (double v : {x0, y0, 0.0, x1, y1, 0.0}) {
-            append_number(out, v);
-            out += ' ';
-        }
-    }
-};
 
 // The mesh edges along an arc on a loop or feature: consecutive vertices of the arc, those of
 // no length (both ends one vertex, where a side collapsed) left out.
@@ -64,13 +50,7 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
     out += "$PhysicalNames\n";
     append_integer(out, curves + surfaces);
     out += '\n';
-    for (int32_t c = 0; c < curves; ++c) {
-        out += "1 ";
-        append_integer(out, c + 1);
-        out += c < loops ? " \"loop_" : " \"feature_";
-        append_integer(out, c < loops ? c : c - loops);
-        out += "\"\n";
-    }
+    write_msh_curve_names(d, out);
     for (int32_t b = 0; b < blocks; ++b) {
         if (quads_of(b) == 0) continue;
         out += "2 ";
@@ -83,17 +63,10 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
 
     out += "$Entities\n";
     append_integer_line(out, {0, curves, surfaces, 0});
-    for (int32_t c = 0; c < curves; ++c) {
-        Box box;
-        for (Vec2 p : c < loops ? d.loops[std::size_t(c)].points : d.features[std::size_t(c - loops)].points) box.add(p);
-        append_integer(out, c + 1);
-        out += ' ';
-        box.put(out);
-        append_integer_line(out, {1, c + 1, 0});  // one physical tag, no bounding points
-    }
+    write_msh_curve_entities(d, out);
     for (int32_t b = 0; b < blocks; ++b) {
         if (quads_of(b) == 0) continue;
-        Box box;
+        MshBox box;
         for (int32_t i = block_quads.start[std::size_t(b)]; i < block_quads.start[std::size_t(b) + 1]; ++i)
             for (int k = 0; k < 4; ++k)
                 box.add(m.vertices[std::size_t(m.quads[4 * std::size_t(block_quads.order[std::size_t(i)]) + std::size_t(k)])]);

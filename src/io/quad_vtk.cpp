@@ -1,6 +1,7 @@
 // Legacy VTK writer of the quad mesh: an unstructured grid of VTK_QUAD cells with their block, grid and quality.
 #include "io/quad_files.hpp"
 #include "io/text.hpp"
+#include "io/vtk_sections.hpp"
 #include "quad/mesh_stage.hpp"
 
 namespace crossblock {
@@ -8,24 +9,6 @@ namespace crossblock {
 namespace {
 
 constexpr int kVtkQuad = 9;
-
-// "SCALARS <name> <type> 1" and the default lookup table: what every array here is headed by.
-void put_scalars_header(const char* name, const char* type, std::pmr::string& out) {
-    out += "SCALARS ";
-    out += name;
-    out += ' ';
-    out += type;
-    out += " 1\nLOOKUP_TABLE default\n";
-}
-
-template <class Values>
-void put_int_scalars(const char* name, const Values& values, std::pmr::string& out) {
-    put_scalars_header(name, "int", out);
-    for (auto v : values) {
-        append_integer(out, int64_t(v));
-        out += '\n';
-    }
-}
 
 }  // namespace
 
@@ -60,9 +43,9 @@ void write_quadmesh_vtk(const QuadMesh& m, std::pmr::string& out) {
     out += "CELL_DATA ";
     append_integer(out, q);
     out += '\n';
-    put_int_scalars("block", m.quad_block, out);
-    put_int_scalars("grid", m.quad_grid, out);
-    put_scalars_header("scaled_jacobian", "double", out);
+    write_vtk_int_scalars("block", m.quad_block, out);
+    write_vtk_int_scalars("grid", m.quad_grid, out);
+    write_vtk_scalars_header("scaled_jacobian", "double", out);
     for (int32_t i = 0; i < int32_t(q); ++i) {
         append_number(out, scaled_jacobian(m, i));
         out += '\n';
@@ -71,7 +54,7 @@ void write_quadmesh_vtk(const QuadMesh& m, std::pmr::string& out) {
     out += "POINT_DATA ";
     append_integer(out, n);
     out += '\n';
-    put_int_scalars("vertex_kind", m.vertex_kind, out);  // VertexKind: 0 interior, 1 on_arc, 2 fixed
+    write_vtk_int_scalars("vertex_kind", m.vertex_kind, out);  // VertexKind: 0 interior, 1 on_arc, 2 fixed
 }
 
 }  // namespace crossblock

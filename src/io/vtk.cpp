@@ -4,6 +4,7 @@
 
 #include "io/mesh_files.hpp"
 #include "io/text.hpp"
+#include "io/vtk_sections.hpp"
 #include "mesh/quality.hpp"
 
 namespace crossblock {
@@ -14,7 +15,7 @@ namespace {
 // vector show the field well enough, and the other three are quarter turns of it.
 void write_field_data(const TriMesh& m, const CrossField& f, std::pmr::string& out) {
     int32_t t = m.triangle_count();
-    out += "SCALARS singularity_index int 1\nLOOKUP_TABLE default\n";
+    write_vtk_scalars_header("singularity_index", "int", out);
     for (int32_t i = 0; i < t; ++i) {
         append_integer(out, f.triangle_k[std::size_t(i)]);
         out += '\n';
@@ -32,7 +33,7 @@ void write_field_data(const TriMesh& m, const CrossField& f, std::pmr::string& o
         append_number(out, c * frame.u.z + s * frame.v.z);
         out += '\n';
     }
-    out += "SCALARS distance double 1\nLOOKUP_TABLE default\n";
+    write_vtk_scalars_header("distance", "double", out);
     for (int32_t v = 0; v < m.vertex_count(); ++v) {
         append_number(out, f.distance[std::size_t(v)]);
         out += '\n';
@@ -45,16 +46,6 @@ void write_title(const char* what, const Domain& d, std::pmr::string& out) {
     out += what;
     for (std::size_t i = 0; i < d.name.size() && i < 200; ++i)
         out += d.name[i] == '\n' || d.name[i] == '\r' ? ' ' : d.name[i];
-}
-
-void write_int_cell_data(const char* name, const std::pmr::vector<int32_t>& values, std::pmr::string& out) {
-    out += "SCALARS ";
-    out += name;
-    out += " int 1\nLOOKUP_TABLE default\n";
-    for (int32_t v : values) {
-        append_integer(out, v);
-        out += '\n';
-    }
 }
 
 }  // namespace
@@ -85,7 +76,8 @@ void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* fiel
     for (int64_t i = 0; i < t; ++i) out += "5\n";  // VTK_TRIANGLE
     out += "CELL_DATA ";
     append_integer(out, t);
-    out += "\nSCALARS min_angle_deg double 1\nLOOKUP_TABLE default\n";
+    out += '\n';
+    write_vtk_scalars_header("min_angle_deg", "double", out);
     for (int32_t i = 0; i < int32_t(t); ++i) {
         append_number(out, triangle_min_angle_deg(m, i));
         out += '\n';
@@ -154,19 +146,19 @@ void write_layout_vtk(const Domain& d, const Layout& l, const Divisions* divisio
     values.reserve(std::size_t(arcs + nodes));
     for (const LayoutArc& a : l.arcs) values.push_back(int32_t(a.kind));
     values.resize(std::size_t(arcs + nodes), -1);
-    write_int_cell_data("arc_kind", values, out);
+    write_vtk_int_scalars("arc_kind", values, out);
     values.clear();
     for (const LayoutArc& a : l.arcs) values.push_back(a.ref);
     values.resize(std::size_t(arcs + nodes), -1);
-    write_int_cell_data("arc_ref", values, out);
+    write_vtk_int_scalars("arc_ref", values, out);
     values.assign(std::size_t(arcs), -1);
     for (const LayoutNode& n : l.nodes) values.push_back(int32_t(n.kind));
-    write_int_cell_data("node_kind", values, out);
+    write_vtk_int_scalars("node_kind", values, out);
     if (!divisions) return;
     values.assign(divisions->n.begin(), divisions->n.end());
     values.resize(std::size_t(arcs + nodes), -1);
-    write_int_cell_data("divisions", values, out);
-    out += "SCALARS target double 1\nLOOKUP_TABLE default\n";
+    write_vtk_int_scalars("divisions", values, out);
+    write_vtk_scalars_header("target", "double", out);
     for (double t : divisions->target) {
         append_number(out, t);
         out += '\n';
