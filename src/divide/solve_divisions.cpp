@@ -88,8 +88,7 @@ public:
     }
 
 private:
-    void add_row(int32_t block, RowKind kind, const int32_t* sides, const int32_t* signs, int32_t n_sides,
-                 std::pmr::memory_resource* m);
+    void add_row(int32_t block, RowKind kind, const int32_t* sides, const int32_t* signs, int32_t n_sides);
 };
 
 Formulation::Formulation(const DivisionProblem& problem, const std::pmr::vector<uint8_t>& candidate_blocks,
@@ -137,11 +136,11 @@ Formulation::Formulation(const DivisionProblem& problem, const std::pmr::vector<
     for (int32_t b = 0; b < p.blocks(); ++b) {
         for (int32_t d = 0; d < 2; ++d) {
             const int32_t sides[2] = {d, d + 2};
-            add_row(b, d == 0 ? RowKind::direction0 : RowKind::direction1, sides, plus_minus, 2, m);
+            add_row(b, d == 0 ? RowKind::direction0 : RowKind::direction1, sides, plus_minus, 2);
         }
         if (keep[std::size_t(b)]) {
             const int32_t sides[2] = {0, 1};
-            add_row(b, RowKind::keep, sides, plus_plus, 2, m);
+            add_row(b, RowKind::keep, sides, plus_plus, 2);
         }
     }
     // Components: classes tied by a row. A transition candidate's rows (its parity row, a
@@ -178,8 +177,7 @@ Formulation::Formulation(const DivisionProblem& problem, const std::pmr::vector<
 
 // sum over the listed sides of sign * N; zero coefficients dropped. A row left with none
 // (two sides of one chain) is met by any N and is no row.
-void Formulation::add_row(int32_t block, RowKind kind, const int32_t* sides, const int32_t* signs, int32_t n_sides,
-                          std::pmr::memory_resource*) {
+void Formulation::add_row(int32_t block, RowKind kind, const int32_t* sides, const int32_t* signs, int32_t n_sides) {
     Row row{block, kind, int32_t(entries.size()), 0};
     for (int32_t k = 0; k < n_sides; ++k) {
         const int32_t s = 4 * block + sides[k];
@@ -377,9 +375,10 @@ ComponentResult ComponentSolver::solve(int32_t component, Phase phase, int64_t t
 }
 
 // The integer that minimises one class's convex cost over its range: next to the real minimiser.
-int64_t best_lone_value(const Formulation& f, int32_t c) {
+// `t` is scratch, reused from chain to chain so that the arena is not drawn on for each.
+int64_t best_lone_value(const Formulation& f, int32_t c, std::pmr::vector<double>& t) {
     const int64_t lo = f.class_lo[std::size_t(c)], hi = f.class_hi[std::size_t(c)];
-    std::pmr::vector<double> t(f.members.get_allocator().resource());
+    t.clear();
     for (int32_t i = f.member_start[std::size_t(c)]; i < f.member_start[std::size_t(c + 1)]; ++i)
         t.push_back(f.p.target[std::size_t(f.members[std::size_t(i)])]);
     // The weighted median of the targets minimises sum w |v - t|.
@@ -422,6 +421,7 @@ DivisionSolution solve_divisions(const DivisionProblem& problem, const DivisionO
         out.status = DivisionStatus::optimal;
         ComponentSolver solver(f, memory);
         std::pmr::vector<int32_t> candidates_of_component(memory);
+        std::pmr::vector<double> lone_targets(memory);
         for (int32_t k = 0; k < f.components; ++k) {
             const int32_t* classes = &f.component_classes[std::size_t(f.class_start[std::size_t(k)])];
             const int32_t n_classes = f.class_start[std::size_t(k + 1)] - f.class_start[std::size_t(k)];
@@ -438,7 +438,7 @@ DivisionSolution solve_divisions(const DivisionProblem& problem, const DivisionO
             if (!has_rows) {  // chains no row ties to another: each one's best integer directly
                 for (int32_t i = 0; i < n_classes; ++i) {
                     const int32_t c = classes[i];
-                    class_value[std::size_t(c)] = best_lone_value(f, c);
+                    class_value[std::size_t(c)] = best_lone_value(f, c, lone_targets);
                     bound += f.class_cost(c, class_value[std::size_t(c)]);
                 }
                 continue;

@@ -13,6 +13,8 @@ namespace {
 // many arcs it marked that were not marked before.
 int32_t mark_bad_collapses(const Layout& layout, const Divisions& divisions, const QuadMesh& mesh, double threshold,
                            std::pmr::vector<uint8_t>& keep, std::pmr::memory_resource* memory) {
+    // The quality figures already say when no quad is below the threshold.
+    if (mesh.quality.inverted == 0 && mesh.quality.min_scaled_jacobian >= threshold) return 0;
     // Which vertices are bad: a corner of a quad below the threshold.
     std::pmr::vector<uint8_t> bad(mesh.vertices.size(), 0, memory);
     bool any = false;
