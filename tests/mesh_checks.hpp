@@ -36,29 +36,12 @@ inline double length(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); 
 struct OnPolyline {
     double distance = HUGE_VAL, along = 0, total = 0;
 };
-inline OnPolyline locate(const Layout& l, int32_t arc, Vec2 p) {
-    const LayoutArc& a = l.arcs[std::size_t(arc)];
-    OnPolyline out;
-    double run = 0;
-    for (int32_t i = a.first; i + 1 < a.first + a.count; ++i) {
-        const Vec2 s = l.points[std::size_t(i)], e = l.points[std::size_t(i + 1)];
-        const double dx = e.x - s.x, dy = e.y - s.y, dd = dx * dx + dy * dy;
-        double t = dd > 0 ? ((p.x - s.x) * dx + (p.y - s.y) * dy) / dd : 0;
-        t = std::min(1.0, std::max(0.0, t));
-        const double d = std::hypot(s.x + t * dx - p.x, s.y + t * dy - p.y);
-        if (d < out.distance) out.distance = d, out.along = run + t * std::sqrt(dd);
-        run += std::sqrt(dd);
-    }
-    out.total = run;
-    return out;
-}
-
-// The same on one of the domain's loops (closed) or features.
+// Where p is nearest on a polyline of points (closed: the last joins the first), as above.
 template <class Points>
 inline OnPolyline locate_curve(const Points& pts, bool closed, Vec2 p) {
     OnPolyline out;
     double run = 0;
-    const std::size_t n = pts.size(), pieces = closed ? n : n - 1;
+    const std::size_t n = pts.size(), pieces = closed ? n : (n > 0 ? n - 1 : 0);
     for (std::size_t i = 0; i < pieces; ++i) {
         const Vec2 s = pts[i], e = pts[(i + 1) % n];
         const double dx = e.x - s.x, dy = e.y - s.y, dd = dx * dx + dy * dy;
@@ -70,6 +53,18 @@ inline OnPolyline locate_curve(const Points& pts, bool closed, Vec2 p) {
     }
     out.total = run;
     return out;
+}
+
+// The same on a layout arc's polyline.
+inline OnPolyline locate(const Layout& l, int32_t arc, Vec2 p) {
+    const LayoutArc& a = l.arcs[std::size_t(arc)];
+    struct Points {
+        const Vec2* first;
+        std::size_t count;
+        std::size_t size() const { return count; }
+        Vec2 operator[](std::size_t i) const { return first[i]; }
+    };
+    return locate_curve(Points{l.points.data() + a.first, std::size_t(a.count)}, false, p);
 }
 
 inline int32_t side_sum(const Layout& l, const Divisions& d, const LayoutBlock& b, int32_t s) {

@@ -12,7 +12,8 @@ namespace crossblock {
 // that side 0 sum to side 2 and side 1 to side 3; a transition template (below) asks less.
 // Zero divisions are what lets a very thin block collapse (Fig. 22); a collapse is valid
 // when every block keeps a division in at least one of its two directions (it may become a
-// line, never a point), and the bounds keep loops and features >= 1 so no boundary is lost.
+// line, never a point), and the bounds (divisions.hpp) keep every loop and feature divided,
+// so that no boundary is lost.
 struct DivisionProblem {
     explicit DivisionProblem(std::pmr::memory_resource* m)
         : target(m), lower(m), upper(m), side_start(1, 0, m), side_segments(m) {}

@@ -23,7 +23,7 @@ struct Divisions {
     double objective = 0;      // division_objective of n
     double bound = 0;          // proved lower bound; gap = objective - bound
     double max_relative_deviation = 0;  // max over arcs of |n - target| / max(target, 1)
-    int32_t zero_segments = 0;  // arcs with n = 0 (interior arcs of collapsed blocks)
+    int32_t zero_segments = 0;  // arcs with n = 0 (of collapsed blocks, or a landing merged into a corner)
     int32_t components = 0;     // independent chains of the templates
     int64_t nodes = 0;          // branch-and-bound nodes explored
     int64_t pivots = 0;         // simplex pivots
@@ -34,10 +34,13 @@ struct Divisions {
 // polyline piece; for a uniform metric, its length over h.
 double arc_target(const Layout& layout, int32_t arc, const Metric& metric);
 
-// The problem of a layout: one unknown per arc with its target, >= 1 on loops and features,
-// >= 0 inside where the target is below 1/2 (a block thinner than half the target size
-// may collapse), else >= 1, and at most the sum over all arcs of max(target, 1), rounded up: the solver
-// needs every unknown boxed, and no optimum comes near that cap.
+// The problem of a layout: one unknown per arc with its target, >= 0 where the arc may
+// collapse (below half a division: an interior arc not joining two pieces of the input a tenth
+// of a division apart or more, or a loop or feature arc from a landing; never every arc of a
+// feature, nor those of a loop under three divisions round, nor across a gap between two
+// pieces of the input a tenth of a division wide or more), else >= 1, and at most the sum over
+// all arcs of max(target, 1), rounded up: the solver needs every unknown boxed, and no optimum
+// comes near that cap. docs/divisions.md says why each.
 DivisionProblem division_problem(const Layout& layout, const Metric& metric, std::pmr::memory_resource* memory);
 
 // division_problem, then solve_divisions. Infeasible (no template set satisfies a chain)
