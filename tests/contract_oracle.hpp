@@ -68,8 +68,9 @@ inline bool input_short(const crossblock::Domain& d, Vec2 p, Vec2 q, double tole
     return a.at < 0 ? !touches(a, b) : !touches(b, a);
 }
 
-// The sharpest input wedge at p: the least angle between the input directions that leave it
-// (2 pi when no input vertex is there).
+// The sharpest input wedge at p: the least angle between the input directions that leave it,
+// along the segments of an input vertex there, or both ways along a segment p is inside (a
+// feature's end on a loop's side); 2 pi when there are fewer than two.
 inline double sharpest_wedge(const crossblock::Domain& d, Vec2 p, double tolerance) {
     std::vector<double> angles;
     const int32_t loops = int32_t(d.loops.size()), curves = loops + int32_t(d.features.size());
@@ -77,9 +78,19 @@ inline double sharpest_wedge(const crossblock::Domain& d, Vec2 p, double toleran
         const auto& pts = c < loops ? d.loops[std::size_t(c)].points : d.features[std::size_t(c - loops)].points;
         const std::size_t n = pts.size();
         for (std::size_t i = 0; i < n; ++i) {
-            if (distance(p, pts[i]) > tolerance) continue;
-            if (c < loops || i + 1 < n) angles.push_back(std::atan2(pts[(i + 1) % n].y - p.y, pts[(i + 1) % n].x - p.x));
-            if (c < loops || i > 0) angles.push_back(std::atan2(pts[(i + n - 1) % n].y - p.y, pts[(i + n - 1) % n].x - p.x));
+            const Vec2 a = pts[i], b = pts[(i + 1) % n];
+            const bool segment = c < loops || i + 1 < n;
+            if (distance(p, a) <= tolerance) {
+                if (segment) angles.push_back(std::atan2(b.y - p.y, b.x - p.x));
+                if (c < loops || i > 0) angles.push_back(std::atan2(pts[(i + n - 1) % n].y - p.y, pts[(i + n - 1) % n].x - p.x));
+            } else if (segment && distance(p, b) > tolerance) {
+                // p inside the segment (a feature's end on a loop's side): both ways along it
+                const Vec2 d = b - a;
+                const double t = std::clamp(((p.x - a.x) * d.x + (p.y - a.y) * d.y) / (d.x * d.x + d.y * d.y), 0.0, 1.0);
+                if (distance(p, Vec2{a.x + t * d.x, a.y + t * d.y}) > tolerance) continue;
+                angles.push_back(std::atan2(a.y - p.y, a.x - p.x));
+                angles.push_back(std::atan2(b.y - p.y, b.x - p.x));
+            }
         }
     }
     if (angles.size() < 2) return 2 * 3.14159265358979323846;

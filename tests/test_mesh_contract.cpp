@@ -55,6 +55,22 @@ TEST_CASE("mesh contract: aerofoils from published coordinates in box and circul
     CHECK(t.count(cbtest::RunOutcome::ok) >= kAerofoilOk);
 }
 
+// What the soak found returned although broken, far from the origin: two meshes whose loop
+// ran through a vertex a collapse had merged with one across a block more than a tenth of a
+// size wide (an edge of one quad between two loops, the land beyond it uncovered: 269, 1892),
+// and a corner on the wedge where a feature ends on a loop's side that the oracle did not
+// see (724). Each is refused or returned keeping the contract, never returned broken.
+TEST_CASE("mesh contract: the soak's findings are refused or kept, never returned broken") {
+    cbtest::FamilyTally t;
+    for (uint64_t seed : {269u, 724u, 1892u}) {
+        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
+        cbtest::run_under_contract(d.name, d.text, t);
+    }
+    MESSAGE(t.table("adversarial seeds 269, 724, 1892"));
+    CHECK(t.count(cbtest::RunOutcome::invalid) == 0);
+    CHECK(t.count(cbtest::RunOutcome::other_stage) == 0);
+}
+
 // The long campaign (`make soak`): 2,000 adversarial domains, the first generator's 300, and
 // every aerofoil case with its scaled and turned copies at two sizes. Skipped by `make test`.
 TEST_CASE("mesh contract: soak" * doctest::skip(true)) {

@@ -15,13 +15,15 @@ namespace {
 
 double distance(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+Vec2 nearest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
     const Vec2 d = b - a;
     const double dd = dot(d, d);
     double t = dd > 0 ? dot(p - a, d) / dd : 0;
     t = std::min(1.0, std::max(0.0, t));
-    return distance(p, a + t * d);
+    return a + t * d;
 }
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) { return distance(p, nearest_on_segment(p, a, b)); }
 
 // A piece of the input a mesh vertex lies on: one of a curve's points, or one of its segments.
 struct InputPiece {
@@ -394,6 +396,32 @@ private:
             const double moved = metric_.length(node.at, at(v));
             if (moved > kMovedCorner) breach(BreachKind::moved_input, -1, v, -1, node.at, moved);
         }
+        // A collapse can also merge a vertex inside a loop's or feature's arc with one away
+        // from it (across a block wider than a gap the mesh may close): the curve then runs
+        // through that vertex, and the quads leave the land between uncovered. The arcs'
+        // own vertices (on_arc) keep to them; the merged ones (fixed) are measured.
+        for (std::size_t e = 0; e < layout_.arcs.size(); ++e) {
+            const LayoutArc& a = layout_.arcs[e];
+            if (a.kind == ArcKind::interior) continue;
+            for (int32_t k = mesh_.arc_vertex_start[e] + 1; k + 1 < mesh_.arc_vertex_start[e + 1]; ++k) {
+                const int32_t v = mesh_.arc_vertices[std::size_t(k)];
+                if (mesh_.vertex_kind[std::size_t(v)] != VertexKind::fixed) continue;
+                const double moved = distance_to_arc(a, at(v));
+                if (moved > kMovedCorner) breach(BreachKind::moved_input, -1, v, -1, at(v), moved);
+            }
+        }
+    }
+
+    // The metric distance from p to the nearest point of arc a's polyline.
+    double distance_to_arc(const LayoutArc& a, Vec2 p) const {
+        double best = HUGE_VAL;
+        Vec2 nearest = p;
+        for (int32_t i = a.first; i + 1 < a.first + a.count; ++i) {
+            const Vec2 q = nearest_on_segment(p, layout_.points[std::size_t(i)], layout_.points[std::size_t(i + 1)]);
+            const double d = distance(p, q);
+            if (d < best) best = d, nearest = q;
+        }
+        return metric_.length(nearest, p);
     }
 
     // A quad of v, for the message: a scan, made once.
@@ -432,7 +460,7 @@ const char* const kBreachNames[] = {"a quad edge shorter than 1/20 of its target
                                     "a quad corner of scaled Jacobian below the limit",
                                     "neighbouring quads whose areas (over their target cells) differ too much",
                                     "a gap in the domain that no quad covers (an edge of one quad off the loops)",
-                                    "a corner of the input merged into a vertex away from it"};
+                                    "a corner or loop vertex of the input merged into a vertex away from it"};
 
 }  // namespace
 
