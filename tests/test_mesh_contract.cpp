@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "adversarial_domains.hpp"
@@ -69,6 +71,22 @@ TEST_CASE("mesh contract: the soak's findings are refused or kept, never returne
     MESSAGE(t.table("adversarial seeds 269, 724, 1892"));
     CHECK(t.count(cbtest::RunOutcome::invalid) == 0);
     CHECK(t.count(cbtest::RunOutcome::other_stage) == 0);
+}
+
+// The issue's four reproducers, one of each failure class found outside the suite
+// (tests/data/cases/README.md): each is meshed and keeps the contract.
+TEST_CASE("mesh contract: the issue's reproducers are meshed and keep the contract") {
+    cbtest::FamilyTally t;
+    for (const char* name : {"duplicate_nodes", "inverted_after_untangling", "divisions_infeasible", "layout_not_quad"}) {
+        const std::string path = cbtest::aerofoil_root() + "/tests/data/cases/" + name + ".cbg";
+        std::ifstream in(path, std::ios::binary);
+        REQUIRE_MESSAGE(in.good(), "cannot read " << path);
+        std::ostringstream text;
+        text << in.rdbuf();
+        cbtest::run_under_contract(name, text.str(), t);
+    }
+    MESSAGE(t.table("tests/data/cases"));
+    CHECK(t.count(cbtest::RunOutcome::ok) == 4);
 }
 
 // The long campaign (`make soak`): 2,000 adversarial domains, the first generator's 300, and
