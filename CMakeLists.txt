@@ -91,6 +91,10 @@ if(CROSSBLOCK_BUILD_TESTS)
   target_link_libraries(fuzz_replay PRIVATE crossblock)
   add_executable(fuzz_replay_pipeline fuzz/replay.cpp fuzz/fuzz_pipeline.cpp)
   target_link_libraries(fuzz_replay_pipeline PRIVATE crossblock)
+  # The surface target calls the readers directly: it needs the library's own headers.
+  add_executable(fuzz_replay_surface fuzz/replay.cpp fuzz/fuzz_surface.cpp)
+  target_include_directories(fuzz_replay_surface PRIVATE src)
+  target_link_libraries(fuzz_replay_surface PRIVATE crossblock)
 
   set(WD ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME unit COMMAND unit_tests WORKING_DIRECTORY ${WD})
@@ -99,16 +103,25 @@ if(CROSSBLOCK_BUILD_TESTS)
   add_test(NAME fuzz_replay COMMAND fuzz_replay fuzz/corpus fuzz/regressions WORKING_DIRECTORY ${WD})
   add_test(NAME fuzz_replay_pipeline COMMAND fuzz_replay_pipeline fuzz/corpus_pipeline fuzz/regressions
            WORKING_DIRECTORY ${WD})
+  add_test(NAME fuzz_replay_surface COMMAND fuzz_replay_surface fuzz/corpus_surface fuzz/regressions
+           WORKING_DIRECTORY ${WD})
   add_test(NAME readme_example COMMAND readme_example)
   set_tests_properties(readme_example PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"ok\"")
   add_test(NAME cli COMMAND sh tests/cli/cli_test.sh $<TARGET_FILE:crossblock_cli> WORKING_DIRECTORY ${WD})
+  # The analytic surfaces written afresh, then the CLI on them and on the committed ones.
+  add_executable(make_surfaces examples/geometries/make_surfaces.cpp)
+  target_compile_options(make_surfaces PRIVATE ${CROSSBLOCK_WARNINGS})
+  set(SURFACES_DIR ${CMAKE_CURRENT_BINARY_DIR}/surfaces)
+  add_test(NAME surface_cli
+           COMMAND sh -c "mkdir -p '${SURFACES_DIR}' && '$<TARGET_FILE:make_surfaces>' '${SURFACES_DIR}' >/dev/null && sh tests/cli/surface_cli_test.sh '$<TARGET_FILE:crossblock_cli>' '${SURFACES_DIR}'"
+           WORKING_DIRECTORY ${WD})
 
   if(CROSSBLOCK_FORTRAN)
     add_library(fortran_checks STATIC tests/fortran/checks.f90)
     set_target_properties(fortran_checks PROPERTIES
       Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules/checks)
     target_include_directories(fortran_checks PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/modules/checks)
-    foreach(name geometry errors memory results)
+    foreach(name geometry errors memory results surface)
       add_executable(fortran_${name} tests/fortran/test_${name}.f90)
       set_target_properties(fortran_${name} PROPERTIES
         Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules/${name})

@@ -28,10 +28,14 @@ CAPI_C   := $(BUILD)/tests/c_api
 ZERO     := $(BUILD)/tests/zero_alloc
 REPLAY   := $(BUILD)/tests/fuzz_replay
 REPLAY_PIPELINE := $(BUILD)/tests/fuzz_replay_pipeline
+REPLAY_SURFACE := $(BUILD)/tests/fuzz_replay_surface
 README_C := $(BUILD)/tests/readme_example
 DOCTEST  := $(firstword $(wildcard /usr/include/doctest/doctest.h /usr/local/include/doctest/doctest.h))
 EXAMPLE_C := $(BUILD)/examples/decompose_c
 EXAMPLE_F := $(BUILD)/examples/decompose_f
+SURFACES  := $(BUILD)/examples/make_surfaces
+# The analytic surfaces committed in examples/geometries (make surfaces writes them again).
+SURFACE_FILES := sphere_octant.obj hemisphere.off wine_bottle_quarter.obj ellipsoid_quarter.off cube.obj saddle.obj
 
 # Fortran (gfortran: -J names the folder of .mod files). The module must compile warning-free.
 HAVE_FC  := $(shell command -v $(FC) 2>/dev/null)
@@ -41,10 +45,10 @@ FSTD     := -std=f2008 -Wall -Wextra
 # A Fortran program links the C++ library with the C++ runtime, and its sanitizers if any.
 FLIBS    := $(LIB) -lstdc++ -lm $(filter -fsanitize=%,$(CXXFLAGS))
 F_TESTS  := $(FDIR)/test_geometry $(FDIR)/test_errors $(FDIR)/test_memory $(FDIR)/test_results \
-            $(FDIR)/error_stop $(FDIR)/readme
+            $(FDIR)/test_surface $(FDIR)/error_stop $(FDIR)/readme
 FORTRAN  := $(if $(HAVE_FC),$(FMODULE) $(F_TESTS) $(EXAMPLE_F))
 
-.PHONY: all test demo bench fuzz install clean doctest soak check-external
+.PHONY: all test demo bench fuzz install clean doctest soak check-external surfaces
 
 all: $(LIB) $(CLI)
 
@@ -58,6 +62,13 @@ $(LIB): $(LIB_OBJ)
 
 $(CLI): examples/cli/main.cpp $(LIB)
 	$(CXX) $(ALLCXX) $< $(LIB) -o $@
+
+# The analytic-surface generator (examples/geometries/analytic_surfaces.hpp) and its files.
+$(SURFACES): examples/geometries/make_surfaces.cpp examples/geometries/analytic_surfaces.hpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALLCXX) $< -o $@
+surfaces: $(SURFACES)
+	$(SURFACES) examples/geometries $(SURFACE_FILES)
 
 # --- tests -------------------------------------------------------------------------------
 
@@ -97,6 +108,10 @@ $(REPLAY_PIPELINE): fuzz/replay.cpp fuzz/fuzz_pipeline.cpp fuzz/mesh_contract_ch
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALLCXX) fuzz/replay.cpp fuzz/fuzz_pipeline.cpp $(LIB) -o $@
 
+$(REPLAY_SURFACE): fuzz/replay.cpp fuzz/fuzz_surface.cpp $(LIB)
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALLCXX) fuzz/replay.cpp fuzz/fuzz_surface.cpp $(LIB) -o $@
+
 # The examples: C99 like the header; run by tests/install/run_examples.sh.
 $(EXAMPLE_C): examples/c/decompose.c include/crossblock.h $(LIB)
 	@mkdir -p $(dir $@)
@@ -122,14 +137,17 @@ $(EXAMPLE_F): examples/fortran/decompose.f90 $(FMODULE) $(LIB)
 	@mkdir -p $(dir $@)
 	$(FC) $(FSTD) -Werror $(FFLAGS) -J$(FDIR) $< $(FMODULE) $(FLIBS) -o $@
 
-test: $(UNIT) $(CAPI_C) $(ZERO) $(REPLAY) $(REPLAY_PIPELINE) $(README_C) $(CLI) $(EXAMPLE_C) $(FORTRAN)
+test: $(UNIT) $(CAPI_C) $(ZERO) $(REPLAY) $(REPLAY_PIPELINE) $(REPLAY_SURFACE) $(README_C) $(CLI) $(EXAMPLE_C) $(SURFACES) $(FORTRAN)
 	$(UNIT)
 	$(CAPI_C) examples/geometries
 	$(ZERO) examples/geometries
 	$(REPLAY) fuzz/corpus fuzz/regressions
 	$(REPLAY_PIPELINE) fuzz/corpus_pipeline fuzz/regressions
+	$(REPLAY_SURFACE) fuzz/corpus_surface fuzz/regressions
 	$(README_C) | grep -q '"status": "ok"' && echo "readme_example: 1 passed, 0 failed"
 	sh tests/cli/cli_test.sh $(CLI)
+	@mkdir -p $(BUILD)/surfaces && $(SURFACES) $(BUILD)/surfaces >/dev/null
+	sh tests/cli/surface_cli_test.sh $(CLI) $(BUILD)/surfaces
 ifneq ($(HAVE_FC),)
 	CC="$(CC)" FC="$(FC)" sh tests/fortran/check_bindings.sh include/crossblock.h include/crossblock.f90
 	CC="$(CC)" FC="$(FC)" sh tests/fortran/check_bindings.sh --selftest
@@ -137,6 +155,7 @@ ifneq ($(HAVE_FC),)
 	$(FDIR)/test_errors examples/geometries
 	$(FDIR)/test_memory
 	$(FDIR)/test_results examples/geometries
+	$(FDIR)/test_surface examples/geometries
 	sh tests/fortran/error_stop.sh $(FDIR)/error_stop
 	$(FDIR)/readme | grep -q '"status": "ok"' && echo "fortran_readme: 1 passed, 0 failed"
 	sh tests/install/run_examples.sh $(EXAMPLE_C) $(EXAMPLE_F)
@@ -197,7 +216,7 @@ FUZZ_OBJ := $(LIB_SRC:%.cpp=$(BUILD)/fuzz/obj/%.o)
 $(BUILD)/fuzz/obj/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(FUZZ_CXX) $(FUZZ_FLAGS) -MMD -MP -c $< -o $@
-fuzz: $(BUILD)/fuzz/fuzz_geometry $(BUILD)/fuzz/fuzz_pipeline
+fuzz: $(BUILD)/fuzz/fuzz_geometry $(BUILD)/fuzz/fuzz_pipeline $(BUILD)/fuzz/fuzz_surface
 $(BUILD)/fuzz/fuzz_geometry: fuzz/fuzz_geometry.cpp $(FUZZ_OBJ)
 	@mkdir -p $(dir $@)
 	$(FUZZ_CXX) $(FUZZ_FLAGS) fuzz/fuzz_geometry.cpp $(FUZZ_OBJ) -o $@
@@ -206,6 +225,10 @@ $(BUILD)/fuzz/fuzz_pipeline: fuzz/fuzz_pipeline.cpp fuzz/mesh_contract_check.hpp
 	@mkdir -p $(dir $@)
 	$(FUZZ_CXX) $(FUZZ_FLAGS) fuzz/fuzz_pipeline.cpp $(FUZZ_OBJ) -o $@
 	@echo "run: $@ -timeout=30 -max_len=512 fuzz/corpus_pipeline"
+$(BUILD)/fuzz/fuzz_surface: fuzz/fuzz_surface.cpp $(FUZZ_OBJ)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CXX) $(FUZZ_FLAGS) fuzz/fuzz_surface.cpp $(FUZZ_OBJ) -o $@
+	@echo "run: $@ -dict=fuzz/surface.dict -max_len=4096 -timeout=10 fuzz/corpus_surface"
 
 # --- install -----------------------------------------------------------------------------
 

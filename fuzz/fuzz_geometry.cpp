@@ -149,6 +149,7 @@ struct CornerView {
 struct Snapshot {
     int32_t loops = 0, features = 0, corners = 0, metric = 0;
     std::vector<std::vector<double>> loop_xy, feature_xy;
+    std::vector<std::string> loop_names, feature_names;  // the names in effect (issue 16)
     std::vector<CornerView> corner;
     double area = 0, target_size = 0;
 };
@@ -234,6 +235,19 @@ Snapshot snapshot(const cb_geometry* g) {
         for (int32_t k = 0; k < n; ++k) check_point(xy + 2 * k);
         s.feature_xy.emplace_back(xy, xy + 2 * size_t(n));
     }
+    // Every part has a name, none twice: its own, or loop_<i> / feature_<j> by its index.
+    for (int32_t i = 0; i < s.loops + s.features; ++i) {
+        const bool loop = i < s.loops;
+        const int32_t index = loop ? i : i - s.loops;
+        const char* name = nullptr;
+        CHECK((loop ? cb_geometry_loop_name(g, index, &name) : cb_geometry_feature_name(g, index, &name)) == CB_OK);
+        CHECKF(name != nullptr && name[0] != '\0', "%s %d has no name", loop ? "loop" : "feature", int(index));
+        (loop ? s.loop_names : s.feature_names).emplace_back(name);
+    }
+    std::vector<std::string> names(s.loop_names);
+    names.insert(names.end(), s.feature_names.begin(), s.feature_names.end());
+    std::sort(names.begin(), names.end());
+    CHECKF(std::adjacent_find(names.begin(), names.end()) == names.end(), "two parts of one name");
     std::vector<int32_t> holes_with_corner(size_t(s.loops), 0);
     for (int32_t i = 0; i < s.corners; ++i) {
         CornerView c{-1, -1, -1, -1};
@@ -268,6 +282,9 @@ Snapshot snapshot(const cb_geometry* g) {
     CHECK(cb_geometry_loop(g, -1, &xy, &n) == CB_ERR_USAGE);
     CHECK(cb_geometry_feature(g, s.features, &xy, &n) == CB_ERR_USAGE);
     CHECK(cb_geometry_corner(g, s.corners, &a, &b, &angle, &n) == CB_ERR_USAGE);
+    const char* name = nullptr;
+    CHECK(cb_geometry_loop_name(g, s.loops, &name) == CB_ERR_USAGE);
+    CHECK(cb_geometry_feature_name(g, -1, &name) == CB_ERR_USAGE);
     return s;
 }
 
@@ -283,6 +300,7 @@ void check_same(const Snapshot& a, const Snapshot& b, const char* what) {
         CHECKF(same_points(a.loop_xy[i], b.loop_xy[i]), "%s: loop %zu differs", what, i);
     for (size_t i = 0; i < a.feature_xy.size(); ++i)
         CHECKF(same_points(a.feature_xy[i], b.feature_xy[i]), "%s: feature %zu differs", what, i);
+    CHECKF(a.loop_names == b.loop_names && a.feature_names == b.feature_names, "%s: the names differ", what);
     for (size_t i = 0; i < a.corner.size(); ++i) {
         const CornerView &p = a.corner[i], &q = b.corner[i];
         CHECKF(p.loop == q.loop && p.vertex == q.vertex && p.n_c == q.n_c && same_bits(p.angle_deg, q.angle_deg),

@@ -27,8 +27,9 @@
 !         fixed-length character variable holding a file name or geometry text just works;
 !       - arrays are assumed-shape on input and copied into allocatable arrays on output:
 !         nothing points into the library's arena once a wrapper returns;
-!       - messages, the report, SVG, MSH, VTK, PLOT3D, connectivity and geometry text come back as
-!         deferred-length allocatable strings of any length: character(len=:), allocatable;
+!       - messages, the report, SVG, MSH, VTK, PLOT3D, connectivity, SU2 and geometry text, and
+!         the names of loops and features, come back as deferred-length allocatable strings of
+!         any length: character(len=:), allocatable;
 !       - every wrapper that can fail has a last optional argument `ierr` (default integer):
 !         present, it receives the status (CB_OK = 0 on success; the message is then in
 !         cbf_context_errmsg(ctx)); absent, a failure writes "crossblock: <call>: <message>"
@@ -113,7 +114,8 @@ module crossblock
   public :: CB_STAGE_GEOMETRY, CB_STAGE_TRIANGULATE, CB_STAGE_FIELD, CB_STAGE_LAYOUT, &
             CB_STAGE_DIVISIONS, CB_STAGE_MESH
   public :: CB_CONTEXT_OVERHEAD
-  public :: CB_FORMAT_AUTO, CB_FORMAT_CBG, CB_FORMAT_POLY
+  public :: CB_FORMAT_AUTO, CB_FORMAT_CBG, CB_FORMAT_POLY, CB_FORMAT_OBJ, CB_FORMAT_OFF, CB_FORMAT_PLY, &
+            CB_FORMAT_STL, CB_FORMAT_MSH
   public :: CB_NODE_SINGULARITY, CB_NODE_CORNER, CB_NODE_LANDING, CB_NODE_T_JUNCTION
   public :: CB_ARC_BOUNDARY, CB_ARC_FEATURE, CB_ARC_INTERIOR
   public :: CB_DIVISIONS_OPTIMAL, CB_DIVISIONS_FEASIBLE
@@ -160,6 +162,11 @@ module crossblock
   integer(c_int32_t), parameter :: CB_FORMAT_AUTO = 0 ! by the name's extension
   integer(c_int32_t), parameter :: CB_FORMAT_CBG = 1  ! crossblock format v1
   integer(c_int32_t), parameter :: CB_FORMAT_POLY = 2 ! Triangle's .poly
+  integer(c_int32_t), parameter :: CB_FORMAT_OBJ = 3  ! triangulated surfaces: Wavefront OBJ
+  integer(c_int32_t), parameter :: CB_FORMAT_OFF = 4  ! Object File Format
+  integer(c_int32_t), parameter :: CB_FORMAT_PLY = 5  ! PLY, ASCII or binary
+  integer(c_int32_t), parameter :: CB_FORMAT_STL = 6  ! STL, ASCII or binary
+  integer(c_int32_t), parameter :: CB_FORMAT_MSH = 7  ! Gmsh MSH 2.2 or 4.1
 
   ! What a layout node is (cbf_result_layout_node); its ref is, 1-based:
   integer(c_int32_t), parameter :: CB_NODE_SINGULARITY = 0 ! a singular point: its singularity number
@@ -251,6 +258,12 @@ module crossblock
             cb_geometry_set_weights, cb_geometry_set_metric_fn, cb_geometry_validate, &
             cb_geometry_counts, cb_geometry_loop, cb_geometry_feature, cb_geometry_corner, &
             cb_geometry_measures, cb_geometry_write
+  public :: cb_geometry_set_loop_name, cb_geometry_set_feature_name, cb_geometry_loop_name, &
+            cb_geometry_feature_name
+  public :: cb_context_set_surface_options, cb_geometry_from_triangles, cb_geometry_is_surface, &
+            cb_geometry_surface_summary, cb_geometry_surface_mesh, cb_geometry_surface_loop, &
+            cb_geometry_surface_feature, cb_geometry_surface_corner, cb_geometry_surface_curvature, &
+            cb_geometry_surface_origin
   public :: cb_decompose, cb_result_stage, cb_result_geometry, cb_result_report, cb_result_svg, &
             cb_result_msh, cb_result_vtk, cb_result_triangles, cb_result_triangle_adjacency
   public :: cb_result_field_counts, cb_result_singularity, cb_result_field_corner, cb_result_crosses
@@ -258,7 +271,7 @@ module crossblock
             cb_result_block_side
   public :: cb_result_divisions_summary, cb_result_segment_divisions, cb_result_block_divisions
   public :: cb_result_mesh_summary, cb_result_quad_mesh, cb_result_grid, cb_result_plot3d, &
-            cb_result_connectivity, cb_result_mesh_figures
+            cb_result_connectivity, cb_result_mesh_figures, cb_result_su2
 
   interface
     ! --- version, status
@@ -414,6 +427,23 @@ module crossblock
       type(c_ptr), value :: user
       integer(c_int32_t) :: status
     end function cb_geometry_set_metric_fn
+    ! loop and feature are 0-based; name NUL-terminated.
+    function cb_geometry_set_loop_name(g, loop, name) bind(C, name="cb_geometry_set_loop_name") &
+        result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: loop
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int32_t) :: status
+    end function cb_geometry_set_loop_name
+    function cb_geometry_set_feature_name(g, feature, name) bind(C, name="cb_geometry_set_feature_name") &
+        result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: feature
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int32_t) :: status
+    end function cb_geometry_set_feature_name
     function cb_geometry_validate(g) bind(C, name="cb_geometry_validate") result(status)
       import :: c_ptr, c_int32_t
       type(c_ptr), value :: g
@@ -468,6 +498,109 @@ module crossblock
       integer(c_size_t), intent(inout) :: length
       integer(c_int32_t) :: status
     end function cb_geometry_write
+    ! loop and feature are 0-based; name points to NUL-terminated text in the arena.
+    function cb_geometry_loop_name(g, loop, name) bind(C, name="cb_geometry_loop_name") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: loop
+      type(c_ptr), intent(inout) :: name
+      integer(c_int32_t) :: status
+    end function cb_geometry_loop_name
+    function cb_geometry_feature_name(g, feature, name) bind(C, name="cb_geometry_feature_name") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: feature
+      type(c_ptr), intent(inout) :: name
+      integer(c_int32_t) :: status
+    end function cb_geometry_feature_name
+
+    ! --- surfaces
+    function cb_context_set_surface_options(ctx, weld_tolerance, feature_angle_deg) &
+        bind(C, name="cb_context_set_surface_options") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: ctx
+      real(c_double), value :: weld_tolerance, feature_angle_deg
+      integer(c_int32_t) :: status
+    end function cb_context_set_surface_options
+    ! xyz: 3 * n_vertices doubles (a (3, n) array); triangles: 3 * n_triangles 0-based indices.
+    function cb_geometry_from_triangles(ctx, xyz, n_vertices, triangles, n_triangles, out) &
+        bind(C, name="cb_geometry_from_triangles") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: ctx
+      real(c_double), intent(in) :: xyz(*)
+      integer(c_int32_t), value :: n_vertices
+      integer(c_int32_t), intent(in) :: triangles(*)
+      integer(c_int32_t), value :: n_triangles
+      type(c_ptr), intent(inout) :: out
+      integer(c_int32_t) :: status
+    end function cb_geometry_from_triangles
+    function cb_geometry_is_surface(g, is_surface) bind(C, name="cb_geometry_is_surface") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), intent(inout) :: is_surface
+      integer(c_int32_t) :: status
+    end function cb_geometry_is_surface
+    function cb_geometry_surface_summary(g, n_vertices, n_triangles, euler_characteristic, input_faces, &
+        welded_vertices, total_gaussian_curvature, total_boundary_turning) &
+        bind(C, name="cb_geometry_surface_summary") result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: g
+      integer(c_int32_t), intent(inout) :: n_vertices, n_triangles, euler_characteristic, input_faces, &
+                                           welded_vertices
+      real(c_double), intent(inout) :: total_gaussian_curvature, total_boundary_turning
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_summary
+    ! Views into the arena: xyz 3 x n_vertices doubles; the others 3 x n_triangles int32_t.
+    function cb_geometry_surface_mesh(g, xyz, triangles, neighbours, edge_tags) &
+        bind(C, name="cb_geometry_surface_mesh") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      type(c_ptr), intent(inout) :: xyz, triangles, neighbours, edge_tags
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_mesh
+    function cb_geometry_surface_loop(g, loop, vertices, n) bind(C, name="cb_geometry_surface_loop") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: loop
+      type(c_ptr), intent(inout) :: vertices
+      integer(c_int32_t), intent(inout) :: n
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_loop
+    function cb_geometry_surface_feature(g, feature, vertices, n, closed) &
+        bind(C, name="cb_geometry_surface_feature") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: feature
+      type(c_ptr), intent(inout) :: vertices
+      integer(c_int32_t), intent(inout) :: n, closed
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_feature
+    function cb_geometry_surface_corner(g, corner, vertex, from, to, angle_deg, n_c) &
+        bind(C, name="cb_geometry_surface_corner") result(status)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: g
+      integer(c_int32_t), value :: corner
+      integer(c_int32_t), intent(inout) :: vertex, from, to
+      real(c_double), intent(inout) :: angle_deg
+      integer(c_int32_t), intent(inout) :: n_c
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_corner
+    function cb_geometry_surface_curvature(g, angle_defect) bind(C, name="cb_geometry_surface_curvature") &
+        result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      type(c_ptr), intent(inout) :: angle_defect
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_curvature
+    function cb_geometry_surface_origin(g, input_point, input_triangle) &
+        bind(C, name="cb_geometry_surface_origin") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: g
+      type(c_ptr), intent(inout) :: input_point, input_triangle
+      integer(c_int32_t) :: status
+    end function cb_geometry_surface_origin
 
     ! --- results
     ! options: c_loc of a type(cb_options) filled by cb_options_init, or c_null_ptr.
@@ -715,6 +848,13 @@ module crossblock
       integer(c_size_t), intent(inout) :: length
       integer(c_int32_t) :: status
     end function cb_result_connectivity
+    function cb_result_su2(r, text, length) bind(C, name="cb_result_su2") result(status)
+      import :: c_ptr, c_size_t, c_int32_t
+      type(c_ptr), value :: r
+      type(c_ptr), intent(inout) :: text
+      integer(c_size_t), intent(inout) :: length
+      integer(c_int32_t) :: status
+    end function cb_result_su2
   end interface
 
   ! The C library's strlen, to read NUL-terminated messages of any length.
@@ -755,6 +895,12 @@ module crossblock
             cbf_geometry_set_weights, cbf_geometry_set_metric_fn, cbf_geometry_validate, &
             cbf_geometry_counts, cbf_geometry_loop, cbf_geometry_feature, cbf_geometry_corner, &
             cbf_geometry_measures, cbf_geometry_write
+  public :: cbf_geometry_set_loop_name, cbf_geometry_set_feature_name, cbf_geometry_loop_name, &
+            cbf_geometry_feature_name
+  public :: cbf_context_set_surface_options, cbf_geometry_from_triangles, cbf_geometry_is_surface, &
+            cbf_geometry_surface_summary, cbf_geometry_surface_mesh, cbf_geometry_surface_loop, &
+            cbf_geometry_surface_feature, cbf_geometry_surface_corner, cbf_geometry_surface_curvature, &
+            cbf_geometry_surface_origin
   public :: cbf_decompose, cbf_result_stage, cbf_result_geometry, cbf_result_report, cbf_result_svg, &
             cbf_result_msh, cbf_result_vtk, cbf_result_triangles, cbf_result_triangle_adjacency
   public :: cbf_result_field_counts, cbf_result_singularity, cbf_result_field_corner, cbf_result_crosses
@@ -762,7 +908,7 @@ module crossblock
             cbf_result_block_side
   public :: cbf_result_divisions_summary, cbf_result_segment_divisions, cbf_result_block_divisions
   public :: cbf_result_mesh_summary, cbf_result_quad_mesh, cbf_result_grid, cbf_result_plot3d, &
-            cbf_result_connectivity, cbf_result_mesh_figures
+            cbf_result_connectivity, cbf_result_mesh_figures, cbf_result_su2
 
   ! Geometry text as one string (lines separated by new_line('a')) or as an array of lines
   ! (each trimmed; a fixed-length character array read from a namelist or a file works).
@@ -1008,7 +1154,8 @@ contains
 
   ! Parses and validates geometry text (trailing blanks removed). name (default "input")
   ! is used in messages, "name:line:column: error: ...", and picks the format when format
-  ! is CB_FORMAT_AUTO (the default): ".poly" is POLY, anything else format v1.
+  ! is CB_FORMAT_AUTO (the default): ".poly" is POLY, ".obj" ".off" ".ply" ".stl" ".msh" their
+  ! surface format, anything else format v1.
   subroutine cbf_geometry_parse_text(ctx, text, geom, name, format, ierr)
     type(cbf_context), intent(in) :: ctx
     character(len=*), intent(in) :: text
@@ -1051,7 +1198,8 @@ contains
     call cbf_geometry_parse_text(ctx, text, geom, name, format, ierr)
   end subroutine cbf_geometry_parse_lines
 
-  ! Reads and parses a file (trailing blanks of path removed) by its extension: .cbg, .poly.
+  ! Reads and parses a file (trailing blanks of path removed) by its extension: .cbg, .poly,
+  ! and the triangulated surfaces .obj, .off, .ply, .stl, .msh (see cbf_geometry_surface_*).
   subroutine cbf_geometry_load(ctx, path, geom, ierr)
     type(cbf_context), intent(in) :: ctx
     character(len=*), intent(in) :: path
@@ -1270,6 +1418,302 @@ contains
     text = from_c(p, n)
     call finish(status, geom%ctx, "cbf_geometry_write", ierr, geom%ptr)
   end function cbf_geometry_write
+
+  ! Names loop number `loop` or feature number `feature` (1-BASED, in the geometry's current
+  ! order: as added, or once validated loop 1 the outer loop): every file calls the part so.
+  ! A name matches [A-Za-z_][A-Za-z0-9_.-]*, is not a number (inf, nan), not loop_<digits> or
+  ! feature_<digits>, and no other part's; trailing blanks are not part of it. Any geometry,
+  ! parsed or built, validated or not (it stays validated).
+  subroutine cbf_geometry_set_loop_name(geom, loop, name, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: loop
+    character(len=*), intent(in) :: name
+    integer, intent(out), optional :: ierr
+    call finish(cb_geometry_set_loop_name(geom%ptr, int(loop - 1, c_int32_t), to_c(name)), geom%ctx, &
+                "cbf_geometry_set_loop_name", ierr, geom%ptr)
+  end subroutine cbf_geometry_set_loop_name
+
+  subroutine cbf_geometry_set_feature_name(geom, feature, name, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: feature
+    character(len=*), intent(in) :: name
+    integer, intent(out), optional :: ierr
+    call finish(cb_geometry_set_feature_name(geom%ptr, int(feature - 1, c_int32_t), to_c(name)), geom%ctx, &
+                "cbf_geometry_set_feature_name", ierr, geom%ptr)
+  end subroutine cbf_geometry_set_feature_name
+
+  ! The name loop number `loop` (1-BASED) of a validated geometry goes by: its own, or
+  ! "loop_<i>" with C's 0-based i, so loop 1 is "loop_0" (the files' names). "" on failure.
+  function cbf_geometry_loop_name(geom, loop, ierr) result(name)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: loop
+    integer, intent(out), optional :: ierr
+    character(len=:), allocatable :: name
+    type(c_ptr) :: p
+    integer(c_int32_t) :: status
+    p = c_null_ptr
+    status = cb_geometry_loop_name(geom%ptr, int(loop - 1, c_int32_t), p)
+    if (status /= CB_OK) p = c_null_ptr
+    name = from_c(p, -1_c_size_t)
+    call finish(status, geom%ctx, "cbf_geometry_loop_name", ierr, geom%ptr)
+  end function cbf_geometry_loop_name
+
+  ! The same for feature number `feature` (1-BASED): its own name, or "feature_<j>", j 0-based.
+  function cbf_geometry_feature_name(geom, feature, ierr) result(name)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: feature
+    integer, intent(out), optional :: ierr
+    character(len=:), allocatable :: name
+    type(c_ptr) :: p
+    integer(c_int32_t) :: status
+    p = c_null_ptr
+    status = cb_geometry_feature_name(geom%ptr, int(feature - 1, c_int32_t), p)
+    if (status /= CB_OK) p = c_null_ptr
+    name = from_c(p, -1_c_size_t)
+    call finish(status, geom%ctx, "cbf_geometry_feature_name", ierr, geom%ptr)
+  end function cbf_geometry_feature_name
+
+  ! ------------------------------------------------------------------------ surfaces --
+
+  ! n 0-based int32_t indices in the arena, copied into values as 1-based numbers.
+  subroutine copy_numbers(p, n, values)
+    type(c_ptr), intent(in) :: p
+    integer(c_int32_t), intent(in) :: n
+    integer, allocatable, intent(out) :: values(:)
+    integer(c_int32_t), pointer :: view(:)
+    if (n <= 0 .or. .not. c_associated(p)) then
+      allocate(values(0))
+      return
+    end if
+    call c_f_pointer(p, view, [int(n)])
+    allocate(values(n))
+    values(:) = int(view(:)) + 1
+  end subroutine copy_numbers
+
+  ! A (rows, n) view of n x rows doubles in the arena, copied into values.
+  subroutine copy_doubles(p, rows, n, values)
+    type(c_ptr), intent(in) :: p
+    integer, intent(in) :: rows
+    integer(c_int32_t), intent(in) :: n
+    real(c_double), allocatable, intent(out) :: values(:, :)
+    real(c_double), pointer :: view(:, :)
+    if (n <= 0 .or. .not. c_associated(p)) then
+      allocate(values(rows, 0))
+      return
+    end if
+    call c_f_pointer(p, view, [rows, int(n)])
+    allocate(values(rows, n))
+    values(:, :) = view(:, :)
+  end subroutine copy_doubles
+
+  ! How the context cleans the surfaces it loads from now on: points closer than
+  ! weld_tolerance weld (default 0), edges sharper than feature_angle_deg are features
+  ! (default 60; 0: none). Kept across cbf_context_reset.
+  subroutine cbf_context_set_surface_options(ctx, weld_tolerance, feature_angle_deg, ierr)
+    type(cbf_context), intent(in) :: ctx
+    real(c_double), intent(in) :: weld_tolerance, feature_angle_deg
+    integer, intent(out), optional :: ierr
+    call finish(cb_context_set_surface_options(ctx%ptr, weld_tolerance, feature_angle_deg), ctx%ptr, &
+                "cbf_context_set_surface_options", ierr, ctx%ptr)
+  end subroutine cbf_context_set_surface_options
+
+  ! A surface geometry from points xyz(3, nv) and triangles(3, nt) of 1-BASED point numbers,
+  ! cleaned as crossblock.h says (every refusal here). CB_ERR_USAGE if size(xyz, 1) /= 3 or
+  ! size(triangles, 1) /= 3.
+  subroutine cbf_geometry_from_triangles(ctx, xyz, triangles, geom, ierr)
+    type(cbf_context), intent(in) :: ctx
+    real(c_double), intent(in) :: xyz(:, :)
+    integer, intent(in) :: triangles(:, :)
+    type(cbf_geometry), intent(out) :: geom
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t), allocatable :: indices(:, :)
+    integer(c_int32_t) :: nv, nt
+    nv = int(size(xyz, 2), c_int32_t)
+    nt = int(size(triangles, 2), c_int32_t)
+    if (size(xyz, 1) /= 3 .or. size(triangles, 1) /= 3) nv = -1
+    allocate(indices(3, max(nt, 1_c_int32_t)))
+    if (nt > 0 .and. nv >= 0) indices(:, 1:nt) = int(triangles(:, :) - 1, c_int32_t)
+    geom%ctx = ctx%ptr
+    if (nv < 0) then
+      call finish(cb_geometry_from_triangles(ctx%ptr, xyz, nv, indices, nt, geom%ptr), ctx%ptr, &
+                  "cbf_geometry_from_triangles (xyz must be (3, nv) and triangles (3, nt))", ierr, ctx%ptr)
+    else
+      call finish(cb_geometry_from_triangles(ctx%ptr, xyz, nv, indices, nt, geom%ptr), ctx%ptr, &
+                  "cbf_geometry_from_triangles", ierr, ctx%ptr)
+    end if
+  end subroutine cbf_geometry_from_triangles
+
+  ! True for a surface geometry, false for a planar one (and on failure).
+  function cbf_geometry_is_surface(geom, ierr) result(surface)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(out), optional :: ierr
+    logical :: surface
+    integer(c_int32_t) :: flag, status
+    flag = 0
+    status = cb_geometry_is_surface(geom%ptr, flag)
+    surface = status == CB_OK .and. flag /= 0
+    call finish(status, geom%ctx, "cbf_geometry_is_surface", ierr, geom%ptr)
+  end function cbf_geometry_is_surface
+
+  ! The surface's counts and sums (see crossblock.h); ask for any of them.
+  subroutine cbf_geometry_surface_summary(geom, n_vertices, n_triangles, euler_characteristic, input_faces, &
+                                          welded_vertices, total_gaussian_curvature, total_boundary_turning, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(out), optional :: n_vertices, n_triangles, euler_characteristic, input_faces, welded_vertices
+    real(c_double), intent(out), optional :: total_gaussian_curvature, total_boundary_turning
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: nv, nt, chi, faces, welded, status
+    real(c_double) :: k, turning
+    nv = 0
+    nt = 0
+    chi = 0
+    faces = 0
+    welded = 0
+    k = 0
+    turning = 0
+    status = cb_geometry_surface_summary(geom%ptr, nv, nt, chi, faces, welded, k, turning)
+    if (present(n_vertices)) n_vertices = int(nv)
+    if (present(n_triangles)) n_triangles = int(nt)
+    if (present(euler_characteristic)) euler_characteristic = int(chi)
+    if (present(input_faces)) input_faces = int(faces)
+    if (present(welded_vertices)) welded_vertices = int(welded)
+    if (present(total_gaussian_curvature)) total_gaussian_curvature = k
+    if (present(total_boundary_turning)) total_boundary_turning = turning
+    call finish(status, geom%ctx, "cbf_geometry_surface_summary", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_summary
+
+  ! The cleaned mesh: xyz(3, nv); triangles(3, nt) 1-based vertex numbers; neighbours(3, nt),
+  ! the triangle across the edge opposite each vertex (0 on a loop); edge_tags(3, nt), loop
+  ! L > 0, feature F as -F, 0 nothing (as cbf_result_triangle_adjacency).
+  subroutine cbf_geometry_surface_mesh(geom, xyz, triangles, neighbours, edge_tags, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    real(c_double), allocatable, intent(out), optional :: xyz(:, :)
+    integer, allocatable, intent(out), optional :: triangles(:, :), neighbours(:, :), edge_tags(:, :)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: pxyz, ptri, pn, pt
+    integer(c_int32_t) :: nv, nt, chi, faces, welded, status
+    real(c_double) :: k, turning
+    pxyz = c_null_ptr
+    ptri = c_null_ptr
+    pn = c_null_ptr
+    pt = c_null_ptr
+    nv = 0
+    nt = 0
+    status = cb_geometry_surface_summary(geom%ptr, nv, nt, chi, faces, welded, k, turning)
+    if (status == CB_OK) status = cb_geometry_surface_mesh(geom%ptr, pxyz, ptri, pn, pt)
+    if (status /= CB_OK) then
+      nv = 0
+      nt = 0
+    end if
+    if (present(xyz)) call copy_doubles(pxyz, 3, nv, xyz)
+    if (present(triangles)) call copy_indices(ptri, 3, nt, triangles, index_plain)
+    if (present(neighbours)) call copy_indices(pn, 3, nt, neighbours, index_or_none)
+    if (present(edge_tags)) call copy_indices(pt, 3, nt, edge_tags, index_edge_tag)
+    call finish(status, geom%ctx, "cbf_geometry_surface_mesh", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_mesh
+
+  ! Loop number `loop` (1-BASED) as 1-based vertex numbers, the surface on its left.
+  subroutine cbf_geometry_surface_loop(geom, loop, vertices, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: loop
+    integer, allocatable, intent(out) :: vertices(:)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: p
+    integer(c_int32_t) :: n, status
+    p = c_null_ptr
+    n = 0
+    status = cb_geometry_surface_loop(geom%ptr, int(loop - 1, c_int32_t), p, n)
+    if (status /= CB_OK) n = 0
+    call copy_numbers(p, n, vertices)
+    call finish(status, geom%ctx, "cbf_geometry_surface_loop", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_loop
+
+  ! Feature number `feature` (1-BASED) as 1-based vertex numbers; closed when its last
+  ! vertex joins its first.
+  subroutine cbf_geometry_surface_feature(geom, feature, vertices, closed, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: feature
+    integer, allocatable, intent(out) :: vertices(:)
+    logical, intent(out), optional :: closed
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: p
+    integer(c_int32_t) :: n, c, status
+    p = c_null_ptr
+    n = 0
+    c = 0
+    status = cb_geometry_surface_feature(geom%ptr, int(feature - 1, c_int32_t), p, n, c)
+    if (status /= CB_OK) n = 0
+    call copy_numbers(p, n, vertices)
+    if (present(closed)) closed = c /= 0
+    call finish(status, geom%ctx, "cbf_geometry_surface_feature", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_feature
+
+  ! Corner number `corner` (1-BASED): the fan round vertex `vertex` from its edge to `from`
+  ! counter-clockwise to its edge to `to` (1-based vertex numbers), its angle in degrees, n_c.
+  subroutine cbf_geometry_surface_corner(geom, corner, vertex, from, to, angle_deg, n_c, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, intent(in) :: corner
+    integer, intent(out), optional :: vertex, from, to, n_c
+    real(c_double), intent(out), optional :: angle_deg
+    integer, intent(out), optional :: ierr
+    integer(c_int32_t) :: v, f, t, nc, status
+    real(c_double) :: a
+    v = -1
+    f = -1
+    t = -1
+    nc = 0
+    a = 0
+    status = cb_geometry_surface_corner(geom%ptr, int(corner - 1, c_int32_t), v, f, t, a, nc)
+    if (present(vertex)) vertex = int(v) + 1
+    if (present(from)) from = int(f) + 1
+    if (present(to)) to = int(t) + 1
+    if (present(angle_deg)) angle_deg = a
+    if (present(n_c)) n_c = int(nc)
+    call finish(status, geom%ctx, "cbf_geometry_surface_corner", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_corner
+
+  ! Per vertex the angle defect (inside) or the boundary's turning (on a loop).
+  subroutine cbf_geometry_surface_curvature(geom, angle_defect, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    real(c_double), allocatable, intent(out) :: angle_defect(:)
+    integer, intent(out), optional :: ierr
+    real(c_double), allocatable :: column(:, :)
+    type(c_ptr) :: p
+    integer(c_int32_t) :: nv, nt, chi, faces, welded, status
+    real(c_double) :: k, turning
+    p = c_null_ptr
+    nv = 0
+    status = cb_geometry_surface_summary(geom%ptr, nv, nt, chi, faces, welded, k, turning)
+    if (status == CB_OK) status = cb_geometry_surface_curvature(geom%ptr, p)
+    if (status /= CB_OK) nv = 0
+    call copy_doubles(p, 1, nv, column)
+    allocate(angle_defect(size(column, 2)))
+    angle_defect(:) = column(1, :)
+    call finish(status, geom%ctx, "cbf_geometry_surface_curvature", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_curvature
+
+  ! Per vertex the input point it came from, per triangle the input triangle, both 1-based.
+  subroutine cbf_geometry_surface_origin(geom, input_point, input_triangle, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    integer, allocatable, intent(out), optional :: input_point(:), input_triangle(:)
+    integer, intent(out), optional :: ierr
+    type(c_ptr) :: pp, pt
+    integer(c_int32_t) :: nv, nt, chi, faces, welded, status
+    real(c_double) :: k, turning
+    pp = c_null_ptr
+    pt = c_null_ptr
+    nv = 0
+    nt = 0
+    status = cb_geometry_surface_summary(geom%ptr, nv, nt, chi, faces, welded, k, turning)
+    if (status == CB_OK) status = cb_geometry_surface_origin(geom%ptr, pp, pt)
+    if (status /= CB_OK) then
+      nv = 0
+      nt = 0
+    end if
+    if (present(input_point)) call copy_numbers(pp, nv, input_point)
+    if (present(input_triangle)) call copy_numbers(pt, nt, input_triangle)
+    call finish(status, geom%ctx, "cbf_geometry_surface_origin", ierr, geom%ptr)
+  end subroutine cbf_geometry_surface_origin
 
   ! -------------------------------------------------------------------------- results --
 
@@ -1965,5 +2409,23 @@ contains
     text = from_c(p, n)
     call finish(status, res%ctx, "cbf_result_connectivity", ierr, res%ptr)
   end function cbf_result_connectivity
+
+  ! The quad mesh as an SU2 native mesh file's text: NDIME= 2, NELEM= the quads (type 9, C's
+  ! 0-based vertex numbers), NPOIN= the points, NMARK= a marker per loop, then per feature,
+  ! MARKER_TAG= its name (cbf_geometry_loop_name), its edges as lines (type 3). "" on failure.
+  function cbf_result_su2(res, ierr) result(text)
+    type(cbf_result), intent(in) :: res
+    integer, intent(out), optional :: ierr
+    character(len=:), allocatable :: text
+    type(c_ptr) :: p
+    integer(c_size_t) :: n
+    integer(c_int32_t) :: status
+    p = c_null_ptr
+    n = 0
+    status = cb_result_su2(res%ptr, p, n)
+    if (status /= CB_OK) p = c_null_ptr
+    text = from_c(p, n)
+    call finish(status, res%ctx, "cbf_result_su2", ierr, res%ptr)
+  end function cbf_result_su2
 
 end module crossblock

@@ -22,9 +22,9 @@
  *   - The library never prints, never calls exit() or abort(), and has no global
  *     mutable state: distinct contexts may be used from distinct threads at once; one
  *     context must not be used by two threads at once.
- *   - Memory: during cb_geometry_parse, cb_geometry_validate and cb_decompose every byte
- *     comes from the context's arena (caller callbacks, or one fixed buffer); the global
- *     heap is not touched. Exceptions: cb_geometry_load opens the file with the C
+ *   - Memory: during cb_geometry_parse, cb_geometry_from_triangles, cb_geometry_validate
+ *     and cb_decompose every byte comes from the context's arena (caller callbacks, or one
+ *     fixed buffer); the global heap is not touched. Exceptions: cb_geometry_load opens the file with the C
  *     library's fopen (which may allocate its FILE), and on an error path the C++
  *     runtime may allocate the internal exception object that carries the error to
  *     the API boundary.
@@ -202,24 +202,34 @@ cb_status cb_options_init(cb_options* options, size_t struct_size);
 typedef struct cb_geometry cb_geometry;
 
 /* Input formats. */
-#define CB_FORMAT_AUTO 0 /* by the name's extension: ".poly" is POLY, anything else CBG */
+#define CB_FORMAT_AUTO 0 /* by the name's extension: ".poly" is POLY, ".obj", ".off", ".ply", ".stl"
+                            and ".msh" (any case) their surface format, anything else CBG */
 #define CB_FORMAT_CBG 1  /* crossblock format v1: docs/geometry-format.md */
 #define CB_FORMAT_POLY 2 /* Triangle's .poly: boundary segments make loops, the others features */
+/* Triangulated surfaces (see "surfaces" below): the text may be binary (PLY, STL). */
+#define CB_FORMAT_OBJ 3  /* Wavefront OBJ: v, f (polygons split), l lines as features */
+#define CB_FORMAT_OFF 4  /* Object File Format */
+#define CB_FORMAT_PLY 5  /* PLY, ASCII or binary */
+#define CB_FORMAT_STL 6  /* STL, ASCII or binary */
+#define CB_FORMAT_MSH 7  /* Gmsh MSH 2.2 or 4.1: triangles, lines as features */
 
 /*
  * Parses and validates a geometry from text[0, length) (need not be NUL-terminated).
  * name is used in messages ("disk.cbg:7:5: error: ..."); NULL means "input".
  * On success *out is a valid geometry. Errors: CB_ERR_PARSE (syntax), CB_ERR_GEOMETRY
  * (invalid domain), CB_ERR_LIMIT, CB_ERR_NOMEM, CB_ERR_USAGE; the location is in
- * cb_context_error_location().
+ * cb_context_error_location(). A surface format (CB_FORMAT_OBJ ... CB_FORMAT_MSH) gives a
+ * surface geometry, cleaned as "surfaces" below says; binary input is located by byte
+ * ("wing.stl: byte 284: error: ...", line and column 0, the offset set).
  */
 cb_status cb_geometry_parse(cb_context* ctx, const char* text, size_t length, const char* name,
                             int32_t format, cb_geometry** out);
 
 /*
- * Reads a file and parses it by its extension: .cbg (format v1), .poly. Surface meshes
- * (.obj, .off, .stl) give CB_ERR_NOT_IMPLEMENTED in this version; other extensions
- * CB_ERR_USAGE; an unreadable file CB_ERR_IO. Messages name the path as given.
+ * Reads a file and parses it by its extension (any case): .cbg (format v1), .poly, and the
+ * triangulated surfaces .obj, .off, .ply, .stl, .msh (a surface geometry, see "surfaces"
+ * below); other extensions CB_ERR_USAGE; an unreadable file CB_ERR_IO. Messages name the
+ * path as given.
  */
 cb_status cb_geometry_load(cb_context* ctx, const char* path, cb_geometry** out);
 
@@ -263,6 +273,25 @@ typedef int32_t (*cb_metric_fn)(void* user, double x, double y, double z, double
 cb_status cb_geometry_set_metric_fn(cb_geometry* g, cb_metric_fn fn, void* user);
 
 /*
+ * Names loop `loop` or feature `feature` (0-based, in the geometry's current order: the
+ * order of the cb_geometry_add_* calls, or once validated the order of cb_geometry_loop, the
+ * outer loop being loop 0). Every output calls the part by that name: MSH physical groups,
+ * SU2 markers, the connectivity file, VTK field data, the report, cb_geometry_write; a part
+ * without one is "loop_<i>" or "feature_<j>" by its index once validated. Format v1 gives
+ * names in the text (docs/geometry-format.md); these calls name the parts of any geometry,
+ * parsed (a .poly file has no names) or built, validated or not: a name changes no shape, so
+ * a validated geometry stays validated. Renaming a part is allowed.
+ * A name matches [A-Za-z_][A-Za-z0-9_.-]*, is not a number (inf, infinity, nan in any case),
+ * not of the forms loop_<digits> and feature_<digits>, and belongs to no other loop or
+ * feature of the geometry. The text is copied.
+ * Errors: CB_ERR_USAGE (NULL geometry or name, index out of range, a name that is none or is
+ * another part's; a triangulated surface, whose parts are not named in this version),
+ * CB_ERR_NOMEM.
+ */
+cb_status cb_geometry_set_loop_name(cb_geometry* g, int32_t loop, const char* name);
+cb_status cb_geometry_set_feature_name(cb_geometry* g, int32_t feature, const char* name);
+
+/*
  * Checks a built geometry: at least one loop; loops with 3 or more distinct vertices,
  * no repeated consecutive vertex, nonzero area; no loop crossing or touching itself or
  * another; one outer loop containing all others, no hole inside another; features
@@ -299,6 +328,120 @@ cb_status cb_geometry_measures(const cb_geometry* g, double* area, double* targe
  * and *length. Parsing that text gives the same geometry, bit for bit.
  */
 cb_status cb_geometry_write(const cb_geometry* g, const char** text, size_t* length);
+
+/*
+ * The name loop `loop` or feature `feature` of a validated geometry goes by (0-based, as
+ * cb_geometry_loop numbers them): its own, or "loop_<i>" / "feature_<j>". *name is
+ * NUL-terminated text held by the geometry (nothing is allocated), valid until the part is
+ * named again, the geometry is changed, or the context is reset.
+ * Errors: CB_ERR_USAGE (not validated, index out of range, name NULL, a triangulated surface).
+ */
+cb_status cb_geometry_loop_name(const cb_geometry* g, int32_t loop, const char** name);
+cb_status cb_geometry_feature_name(const cb_geometry* g, int32_t feature, const char** name);
+
+/* --------------------------------------------------------------- surfaces -- */
+
+/*
+ * A triangulated surface (a surface file, or cb_geometry_from_triangles) is cleaned when it
+ * is loaded or parsed, so that every refusal comes from that call with CB_ERR_GEOMETRY (or
+ * CB_ERR_LIMIT) and a message naming the face, point or line and where the file has it:
+ *   - points that are equal weld into one vertex (an STL gives each facet three points);
+ *     with a weld tolerance > 0, a point within it of an earlier point that kept its place
+ *     joins that one (the first of a cluster stays, no chains); points no face uses are
+ *     dropped. Vertices keep the order of their first input point.
+ *   - refused: no face; a coordinate not finite or beyond 1e150; a degenerate face (a point
+ *     twice, two corners welded into one, corners on one line); an edge with three or more
+ *     faces; the same face twice; a vertex whose faces make more than one fan (surfaces
+ *     touching at a point); a non-orientable surface; more than one connected component (the
+ *     message counts them and gives a point on each); zero area.
+ *   - the faces are turned to agree with face 0 (breadth first), which keeps its own
+ *     orientation; "counter-clockwise" below is seen from the side its normal points to.
+ *   - boundary loops: the free edges, each loop with the surface on its left, loops in the
+ *     order of their lowest vertex, each starting there. A closed surface has none.
+ *   - features: edges whose faces' normals differ by more than the feature angle, and the
+ *     file's lines (OBJ "l", MSH line elements: every point a vertex of a face, every step an
+ *     edge of the faces, else refused naming the line), chained into polylines that end at a
+ *     free end, a branch point, a loop, or where one line meets another (or closed).
+ *   - corners: the surface cut open along its loops and features has round each vertex on a
+ *     cut a fan of faces between two cut edges (one at a loop vertex, two at a point inside a
+ *     feature, one of the whole turn at a feature's free end). Its angle is intrinsic, the sum
+ *     of its triangles' angles at the vertex, and n_c = round(angle / 90 degrees) (paper Eq.
+ *     10), at least 1; a fan with n_c != 2 is a corner. A cube has 24 (three at each vertex).
+ *   - curvature: per vertex the angle defect, 2 pi - the sum of its angles inside, and on a
+ *     loop the boundary's turning, pi - that sum. Gauss-Bonnet, the sum of both over the
+ *     vertices = 2 pi chi (chi = V - E + F), holds to rounding.
+ * The weld tolerance and the feature angle are settings of the context, not of cb_options,
+ * because cleaning (and refusing) happens when the surface is loaded, before any options.
+ * Only the geometry stage runs on a surface in this version: cb_decompose with options->until
+ * after CB_STAGE_GEOMETRY gives CB_ERR_NOT_IMPLEMENTED (surface triangulation, that is
+ * remeshing, is not implemented yet), and so do cb_result_svg and cb_geometry_write. The
+ * planar views cb_geometry_loop, cb_geometry_feature and cb_geometry_corner are CB_ERR_USAGE
+ * on a surface; cb_geometry_counts gives its loops, features and corners (0 metric samples),
+ * cb_geometry_measures its area and target size (by default the bounding box's diagonal / 20,
+ * cb_geometry_set_size changes it on a surface made by cb_geometry_from_triangles);
+ * cb_geometry_add_loop, _add_feature and _add_metric are CB_ERR_USAGE on any surface.
+ */
+
+/*
+ * How this context cleans the surfaces it loads, parses or is given from now on (kept across
+ * cb_context_reset): points closer than weld_tolerance (>= 0, finite; default 0: equal
+ * points only) weld, and an edge whose faces' normals differ by more than feature_angle_deg
+ * (in [0, 180]; default 60; 0: no sharp edges) is a feature.
+ * Errors: CB_ERR_USAGE (NULL ctx, a value out of range).
+ */
+cb_status cb_context_set_surface_options(cb_context* ctx, double weld_tolerance, double feature_angle_deg);
+
+/*
+ * A surface geometry from n_vertices points, xyz being n_vertices x 3 doubles, and
+ * n_triangles >= 1 triangles, n_triangles x 3 int32_t 0-based indices into them. The data is
+ * copied and cleaned as above; messages name the geometry "geometry" and point at
+ * "triangle 7" and at points by index and coordinates.
+ * Errors: CB_ERR_USAGE (NULL ctx, out, or xyz / triangles with a count > 0, a count < 0),
+ * CB_ERR_LIMIT (more than CB_MAX_INPUT_VERTICES points or twice as many triangles),
+ * CB_ERR_GEOMETRY (an index out of range, and every refusal above), CB_ERR_NOMEM.
+ */
+cb_status cb_geometry_from_triangles(cb_context* ctx, const double* xyz, int32_t n_vertices,
+                                     const int32_t* triangles, int32_t n_triangles, cb_geometry** out);
+
+/* *is_surface = 1 for a surface geometry, 0 for a planar one. */
+cb_status cb_geometry_is_surface(const cb_geometry* g, int32_t* is_surface);
+
+/*
+ * Views of a surface geometry (CB_ERR_USAGE on a planar one). Any out pointer may be NULL.
+ * Indices are 0-based; an index out of range is CB_ERR_USAGE.
+ *   summary: the cleaned vertices and triangles, the Euler characteristic chi, the faces of
+ *     the input as its file counts them (a polygon split into triangles is one), the input
+ *     points merged into another by welding, and the sums of the angle defects over the
+ *     interior vertices (total Gaussian curvature) and over the loops' vertices (turning).
+ *   mesh: xyz, n_vertices x 3 doubles; triangles, n_triangles x 3 vertex indices, oriented
+ *     alike; neighbours and edge_tags, n_triangles x 3 int32_t each, entry 3t+i for the edge
+ *     opposite vertex i of triangle t (from vertex i+1 to i+2, mod 3): the triangle across it
+ *     (-1 on a loop), and what it lies on: -1 nothing, L >= 0 loop L, -2 - F feature F
+ *     (both triangles of a feature edge carry its tag), as cb_result_triangle_adjacency.
+ *   loop i: n vertex indices, the surface on its left (the last vertex joins the first).
+ *   feature i: n vertex indices, and closed = 1 when the last vertex joins the first.
+ *   corner i: the fan round vertex `vertex` from its edge to vertex `from` counter-clockwise
+ *     to its edge to vertex `to` (from == to at a feature's free end), its intrinsic angle in
+ *     degrees and n_c; corners are ordered by vertex.
+ *   curvature: n_vertices doubles, each vertex's angle defect (inside) or turning (on a loop).
+ *   origin: n_vertices int32_t, the (first) input point each vertex came from, and
+ *     n_triangles int32_t, the input triangle each triangle came from (a file's polygon split
+ *     in k triangles counts k here).
+ */
+cb_status cb_geometry_surface_summary(const cb_geometry* g, int32_t* n_vertices, int32_t* n_triangles,
+                                      int32_t* euler_characteristic, int32_t* input_faces,
+                                      int32_t* welded_vertices, double* total_gaussian_curvature,
+                                      double* total_boundary_turning);
+cb_status cb_geometry_surface_mesh(const cb_geometry* g, const double** xyz, const int32_t** triangles,
+                                   const int32_t** neighbours, const int32_t** edge_tags);
+cb_status cb_geometry_surface_loop(const cb_geometry* g, int32_t loop, const int32_t** vertices, int32_t* n);
+cb_status cb_geometry_surface_feature(const cb_geometry* g, int32_t feature, const int32_t** vertices,
+                                      int32_t* n, int32_t* closed);
+cb_status cb_geometry_surface_corner(const cb_geometry* g, int32_t corner, int32_t* vertex, int32_t* from,
+                                     int32_t* to, double* angle_deg, int32_t* n_c);
+cb_status cb_geometry_surface_curvature(const cb_geometry* g, const double** angle_defect);
+cb_status cb_geometry_surface_origin(const cb_geometry* g, const int32_t** input_point,
+                                     const int32_t** input_triangle);
 
 /* ---------------------------------------------------------------- results -- */
 
@@ -353,11 +496,12 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
 /*
  * The mesh of the last stage as a file's text in the arena (NUL-terminated): Gmsh MSH 4.1
  * ASCII or legacy VTK. From CB_STAGE_TRIANGULATE on (CB_ERR_USAGE before): the triangles,
- * with MSH physical groups "domain" (the triangles), "loop_<i>" and "feature_<j>" (their
- * edges), and VTK cell data min_angle_deg. From CB_STAGE_FIELD on the VTK file also has
- * point data "cross" (a vector: the cross's first direction, unit length) and "distance"
- * (to the nearest loop or feature), and cell data "singularity_index" (k of each triangle,
- * 0 in a regular one). From CB_STAGE_LAYOUT on the VTK file is the block layout instead:
+ * with MSH physical groups "domain" (the triangles) and one per loop and feature (their
+ * edges) named as the part (cb_geometry_loop_name: "loop_<i>", "feature_<j>" for a part
+ * without a name of its own), and VTK cell data min_angle_deg. From CB_STAGE_FIELD on the
+ * VTK file also has point data "cross" (a vector: the cross's first direction, unit length)
+ * and "distance" (to the nearest loop or feature), and cell data "singularity_index" (k of
+ * each triangle, 0 in a regular one). From CB_STAGE_LAYOUT on the VTK file is the block layout instead:
  * an UNSTRUCTURED_GRID whose points are the arcs' polylines (cb_result_layout_arc, arc by
  * arc, z = 0), with one VTK_POLY_LINE cell (type 4) per arc in arc order, then one
  * VTK_VERTEX cell (type 1) per node in node order, on an end point of an arc at it (a node
@@ -365,11 +509,14 @@ cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length);
  * data "arc_kind" (CB_ARC_*) and "arc_ref", both -1 on node cells, and "node_kind"
  * (CB_NODE_*), -1 on arc cells. From CB_STAGE_DIVISIONS on it also has the cell data
  * "divisions" (int: the arc's n) and "target" (double: its target), both -1 on node cells.
+ * Where a loop or feature has a name of its own, the layout VTK file also has field data
+ * (FIELD FieldData, after CELL_TYPES): for every loop, then every feature, an int array named
+ * as the part, of one tuple (arc_kind, arc_ref), the part's CB_ARC_* kind and index.
  * The MSH file stays the triangles until CB_STAGE_MESH.
  * From CB_STAGE_MESH on both are the quad mesh (cb_result_quad_mesh), z = 0: the MSH file
  * has every vertex once (node tag v + 1 for vertex v), a surface entity per block with quads
  * (physical group "block_<b>") holding them as type 3 elements, and a curve entity per loop
- * and feature (physical groups "loop_<i>", "feature_<j>") holding the mesh edges along it
+ * and feature (physical group: the part's name, as above) holding the mesh edges along it
  * as type 1 elements; the VTK file has the quads as VTK_QUAD cells (type 9) in quad order,
  * cell data "block", "grid" (cb_result_grid index) and "scaled_jacobian", and point data
  * "vertex_kind" (0 interior, 1 on a loop or feature, 2 fixed).
@@ -586,10 +733,24 @@ cb_status cb_result_mesh_figures(const cb_result* r, double* min_edge_metric_len
  *     block g (1-based) is cb_result_grid g - 1.
  *   connectivity: for every side of every grid, its runs of edges, each shared with a run
  *     of another grid's side (grid, side, 1-based index ranges, orientation) or on a
- *     boundary loop (and whether on a feature); the format is in docs/connectivity.md.
+ *     boundary loop (and whether on a feature), a part with a name of its own named after
+ *     its number; the format is in docs/connectivity.md.
  */
 cb_status cb_result_plot3d(cb_result* r, const char** text, size_t* length);
 cb_status cb_result_connectivity(cb_result* r, const char** text, size_t* length);
+
+/*
+ * The quad mesh as an SU2 native mesh file (.su2), NUL-terminated text in the arena (from
+ * CB_STAGE_MESH on; CB_ERR_USAGE before): "NDIME= 2"; "NELEM= " the quads, in
+ * cb_result_quad_mesh order, each a line "9 a b c d q" (VTK_QUAD, its vertices
+ * counter-clockwise, its index q); "NPOIN= " the vertices, each a line "x y v" (v its index);
+ * "NMARK= " one marker per loop, then per feature: "MARKER_TAG= " its name
+ * (cb_geometry_loop_name), "MARKER_ELEMS= " the number of mesh edges along it, then each a
+ * line "3 a b" (a line element; a loop's run with the domain on their left). Every index is
+ * 0-based. A feature lies inside the domain, quads on both sides: declare its marker
+ * internal (or give it no condition) in the solver's configuration.
+ */
+cb_status cb_result_su2(cb_result* r, const char** text, size_t* length);
 
 #ifdef __cplusplus
 }

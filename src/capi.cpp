@@ -15,10 +15,13 @@
 #include "core/version.hpp"
 #include "divide/divisions.hpp"
 #include "field/cross_field.hpp"
+#include "geometry/diagnostic.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/parse.hpp"
 #include "geometry/metric.hpp"
+#include "geometry/part_names.hpp"
+#include "geometry/surface.hpp"
 #include "io/mesh_files.hpp"
 #include "io/quad_files.hpp"
 #include "io/report.hpp"
@@ -56,6 +59,8 @@ static_assert(CB_ARC_BOUNDARY == int32_t(ArcKind::boundary) && CB_ARC_FEATURE ==
 static_assert(CB_DIVISIONS_OPTIMAL == int32_t(DivisionStatus::optimal) &&
                   CB_DIVISIONS_FEASIBLE == int32_t(DivisionStatus::feasible),
               "crossblock.h CB_DIVISIONS_* must match divide/division_problem.hpp");
+static_assert(kMaxInputTriangles == 2 * kMaxInputVertices,
+              "crossblock.h: cb_geometry_from_triangles takes twice CB_MAX_INPUT_VERTICES triangles");
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "points are handed out as n x 2 doubles");
 static_assert(sizeof(TangentFrame) == 9 * sizeof(double), "frames are handed out as n x 9 doubles");
 
@@ -69,6 +74,7 @@ struct cb_context {
     void* user = nullptr;
     char errmsg[Failure::kMessageCapacity] = {};
     SourceLocation error_where;
+    SurfaceOptions surface_options;  // how loaded surfaces are cleaned (cb_context_set_surface_options)
 };
 
 static_assert(sizeof(cb_context) + alignof(std::max_align_t) <= CB_CONTEXT_OVERHEAD,
@@ -161,18 +167,50 @@ bool ends_with(const char* s, const char* suffix) {
     return true;
 }
 
+// The format a name's extension says (design §7); CB_FORMAT_CBG when it says none.
+int32_t format_of_name(const char* name) {
+    static const struct {
+        const char* extension;
+        int32_t format;
+    } kKnown[] = {{".poly", CB_FORMAT_POLY}, {".obj", CB_FORMAT_OBJ}, {".off", CB_FORMAT_OFF},
+                  {".ply", CB_FORMAT_PLY},   {".stl", CB_FORMAT_STL}, {".msh", CB_FORMAT_MSH}};
+    for (const auto& k : kKnown)
+        if (ends_with(name, k.extension)) return k.format;
+    return CB_FORMAT_CBG;
+}
+
+bool is_surface_format(int32_t format) { return format >= CB_FORMAT_OBJ && format <= CB_FORMAT_MSH; }
+
+SurfaceFormat surface_format(int32_t format) {
+    switch (format) {
+    case CB_FORMAT_OBJ: return SurfaceFormat::obj;
+    case CB_FORMAT_OFF: return SurfaceFormat::off;
+    case CB_FORMAT_PLY: return SurfaceFormat::ply;
+    case CB_FORMAT_STL: return SurfaceFormat::stl;
+    default: return SurfaceFormat::msh;
+    }
+}
+
 cb_geometry* parse_into_new(cb_context* ctx, const char* text, std::size_t length,
                             const char* name, int32_t format) {
     Clock::time_point start = Clock::now();
     cb_geometry* g = arena_new<cb_geometry>(ctx);
     g->domain.name = name ? name : "input";
-    if (format == CB_FORMAT_AUTO) format = ends_with(g->domain.name.c_str(), ".poly") ? CB_FORMAT_POLY
-                                                                                    : CB_FORMAT_CBG;
-    if (format == CB_FORMAT_POLY)
-        parse_poly(g->domain, text, length);
-    else
-        parse_cbg(g->domain, text, length);
-    validate_domain(g->domain);
+    if (format == CB_FORMAT_AUTO) format = format_of_name(g->domain.name.c_str());
+    if (is_surface_format(format)) {
+        // Read, then cleaned at once: every refusal belongs to loading (design §9).
+        TriangleSoup soup(&ctx->arena);
+        soup.name = g->domain.name;
+        read_surface(soup, surface_format(format), text, length);
+        make_surface_domain(g->domain, soup, ctx->surface_options, &ctx->arena);
+        g->domain.from_text = true;
+    } else {
+        if (format == CB_FORMAT_POLY)
+            parse_poly(g->domain, text, length);
+        else
+            parse_cbg(g->domain, text, length);
+        validate_domain(g->domain);
+    }
     g->domain.parse_ms = ms_since(start);
     return g;
 }
@@ -316,7 +354,7 @@ cb_status cb_geometry_parse(cb_context* ctx, const char* text, size_t length, co
     if (out) *out = nullptr;  // NULL on every failure, the NULL-argument ones included
     if (!ctx || !out) return usage(ctx, "cb_geometry_parse: ctx and out must not be NULL");
     if (!text && length > 0) return usage(ctx, "cb_geometry_parse: text is NULL");
-    if (format < CB_FORMAT_AUTO || format > CB_FORMAT_POLY)
+    if (format < CB_FORMAT_AUTO || format > CB_FORMAT_MSH)
         return usage(ctx, "cb_geometry_parse: unknown format");
     cb_geometry* g = nullptr;
     cb_status s = guarded(ctx, [&] { g = parse_into_new(ctx, text ? text : "", length, name, format); });
@@ -329,15 +367,10 @@ cb_status cb_geometry_load(cb_context* ctx, const char* path, cb_geometry** out)
     if (!ctx || !out || !path) return usage(ctx, "cb_geometry_load: ctx, path and out must not be NULL");
     clear_error(ctx);
     char message[Failure::kMessageCapacity];
-    if (ends_with(path, ".obj") || ends_with(path, ".off") || ends_with(path, ".stl")) {
+    if (!ends_with(path, ".cbg") && format_of_name(path) == CB_FORMAT_CBG) {
         std::snprintf(message, sizeof message,
-                      "%s: error: triangulated surface input is not implemented in this version",
+                      "%s: error: unknown file type (expected .cbg, .poly, .obj, .off, .ply, .stl or .msh)",
                       path);
-        return set_error(ctx, Status::not_implemented, {}, message);
-    }
-    if (!ends_with(path, ".cbg") && !ends_with(path, ".poly")) {
-        std::snprintf(message, sizeof message,
-                      "%s: error: unknown file type (expected .cbg or .poly)", path);
         return usage(ctx, message);
     }
     std::FILE* file = std::fopen(path, "rb");
@@ -374,9 +407,58 @@ cb_status cb_geometry_create(cb_context* ctx, cb_geometry** out) {
     return s;
 }
 
+cb_status cb_context_set_surface_options(cb_context* ctx, double weld_tolerance, double feature_angle_deg) {
+    if (!ctx) return CB_ERR_USAGE;
+    if (!(weld_tolerance >= 0) || !std::isfinite(weld_tolerance))
+        return usage(ctx, "cb_context_set_surface_options: weld_tolerance must be finite and >= 0");
+    if (!(feature_angle_deg >= 0 && feature_angle_deg <= 180))
+        return usage(ctx, "cb_context_set_surface_options: feature_angle_deg must be in [0, 180]");
+    clear_error(ctx);
+    ctx->surface_options.weld_tolerance = weld_tolerance;
+    ctx->surface_options.feature_angle_deg = feature_angle_deg;
+    return CB_OK;
+}
+
+cb_status cb_geometry_from_triangles(cb_context* ctx, const double* xyz, int32_t n_vertices,
+                                     const int32_t* triangles, int32_t n_triangles, cb_geometry** out) {
+    if (out) *out = nullptr;
+    if (!ctx || !out) return usage(ctx, "cb_geometry_from_triangles: ctx and out must not be NULL");
+    if (n_vertices < 0 || n_triangles < 0 || (!xyz && n_vertices > 0) || (!triangles && n_triangles > 0))
+        return usage(ctx, "cb_geometry_from_triangles: bad xyz, n_vertices, triangles or n_triangles");
+    cb_geometry* g = nullptr;
+    cb_status s = guarded(ctx, [&] {
+        if (n_vertices > kMaxInputVertices || n_triangles > kMaxInputTriangles)
+            fail(Status::limit, {},
+                 "geometry: error: %d points and %d triangles, over the limits of %lld and %lld", int(n_vertices),
+                 int(n_triangles), static_cast<long long>(kMaxInputVertices), static_cast<long long>(kMaxInputTriangles));
+        Clock::time_point start = Clock::now();
+        TriangleSoup soup(&ctx->arena);
+        soup.name = "geometry";
+        soup.points.reserve(std::size_t(n_vertices));
+        for (int32_t i = 0; i < n_vertices; ++i) soup.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+        soup.triangles.reserve(std::size_t(n_triangles));
+        for (int32_t t = 0; t < n_triangles; ++t) {
+            const int32_t* v = triangles + 3 * std::size_t(t);
+            for (int k = 0; k < 3; ++k)
+                if (v[k] < 0 || v[k] >= n_vertices)
+                    fail(Status::geometry, {}, "geometry: error: triangle %d uses point %d, but there are %d points",
+                         int(t), int(v[k]), int(n_vertices));
+            soup.triangles.push_back({v[0], v[1], v[2]});
+        }
+        soup.input_faces = n_triangles;
+        g = arena_new<cb_geometry>(ctx);
+        g->domain.name = "geometry";
+        make_surface_domain(g->domain, soup, ctx->surface_options, &ctx->arena);
+        g->domain.parse_ms = ms_since(start);
+    });
+    if (s == CB_OK) *out = g;
+    return s;
+}
+
 namespace {
 
-// Common checks of the building calls: a built geometry becomes unvalidated again.
+// Common checks of the building calls: a built geometry becomes unvalidated again. A surface
+// stays as it was cleaned: only its size, weights and metric function may change.
 template <class Body>
 cb_status build(cb_geometry* g, const char* what, Body&& body) {
     if (!g) return CB_ERR_USAGE;
@@ -385,8 +467,21 @@ cb_status build(cb_geometry* g, const char* what, Body&& body) {
         std::snprintf(message, sizeof message, "%s: a parsed geometry cannot be changed", what);
         return usage(g->ctx, message);
     }
+    if (g->domain.is_surface()) {
+        cb_status s = guarded(g->ctx, body);
+        update_surface_domain(g->domain);
+        return s;
+    }
     g->domain.validated = false;
     return guarded(g->ctx, body);
+}
+
+// The building calls that add planar shapes refuse a surface.
+cb_status planar_only(cb_geometry* g, const char* what) {
+    char message[160];
+    std::snprintf(message, sizeof message, "%s: the geometry is a triangulated surface: it takes no planar loops, "
+                  "features or metric samples", what);
+    return usage(g->ctx, message);
 }
 
 int64_t vertex_count(const Domain& d) {
@@ -404,6 +499,7 @@ void check_room(const Domain& d, int32_t n) {
 }  // namespace
 
 cb_status cb_geometry_add_loop(cb_geometry* g, const double* xy, int32_t n, const int32_t* corners) {
+    if (g && g->domain.is_surface()) return planar_only(g, "cb_geometry_add_loop");
     if (g && (n < 0 || (!xy && n > 0))) return usage(g->ctx, "cb_geometry_add_loop: bad xy or n");
     return build(g, "cb_geometry_add_loop", [&] {
         check_room(g->domain, n);
@@ -420,6 +516,7 @@ cb_status cb_geometry_add_loop(cb_geometry* g, const double* xy, int32_t n, cons
 }
 
 cb_status cb_geometry_add_feature(cb_geometry* g, const double* xy, int32_t n) {
+    if (g && g->domain.is_surface()) return planar_only(g, "cb_geometry_add_feature");
     if (g && (n < 0 || (!xy && n > 0))) return usage(g->ctx, "cb_geometry_add_feature: bad xy or n");
     return build(g, "cb_geometry_add_feature", [&] {
         check_room(g->domain, n);
@@ -434,6 +531,7 @@ cb_status cb_geometry_add_feature(cb_geometry* g, const double* xy, int32_t n) {
 
 cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, double h2,
                                  double angle_deg) {
+    if (g && g->domain.is_surface()) return planar_only(g, "cb_geometry_add_metric");
     return build(g, "cb_geometry_add_metric", [&] {
         if (int64_t(g->domain.metric.size()) >= kMaxMetricSamples)
             throw Failure(Status::limit, {}, "geometry: error: more than CB_MAX_METRIC_SAMPLES samples");
@@ -466,6 +564,61 @@ cb_status cb_geometry_set_metric_fn(cb_geometry* g, cb_metric_fn fn, void* user)
     });
 }
 
+namespace {
+
+// Names loop or feature `index` (issue 16). Unlike the building calls it takes any geometry,
+// parsed or built, validated or not: a name changes no shape, and a .poly file has no names.
+cb_status set_part_name(cb_geometry* g, bool feature, int32_t index, const char* name, const char* what) {
+    if (!g) return CB_ERR_USAGE;
+    Domain& d = g->domain;
+    char message[Failure::kMessageCapacity];
+    if (d.is_surface()) {
+        std::snprintf(message, sizeof message, "%s: a triangulated surface's loops and features have no names yet", what);
+        return usage(g->ctx, message);
+    }
+    const int32_t count = int32_t(feature ? d.features.size() : d.loops.size());
+    if (index < 0 || index >= count) {
+        std::snprintf(message, sizeof message, "%s: %s index out of range", what, feature ? "feature" : "loop");
+        return usage(g->ctx, message);
+    }
+    if (!name) {
+        std::snprintf(message, sizeof message, "%s: name is NULL", what);
+        return usage(g->ctx, message);
+    }
+    const std::string_view text(name);
+    char quoted[256];
+    quote_token(text.data(), text.size(), quoted, sizeof quoted);
+    if (const char* why = name_problem(text)) {
+        std::snprintf(message, sizeof message, "%s: '%s' is not a name: %s", what, quoted, why);
+        return usage(g->ctx, message);
+    }
+    const NamedPart other = find_named_part(d, text);
+    if (other.index >= 0 && (other.feature != feature || other.index != index)) {
+        std::snprintf(message, sizeof message, "%s: the name '%s' is already %s %d's", what, quoted,
+                      other.feature ? "feature" : "loop", int(other.index));
+        return usage(g->ctx, message);
+    }
+    return guarded(g->ctx, [&] {
+        if (feature) {
+            d.features[std::size_t(index)].name = text;
+            d.features[std::size_t(index)].named = true;
+        } else {
+            d.loops[std::size_t(index)].name = text;
+            d.loops[std::size_t(index)].named = true;
+        }
+    });
+}
+
+}  // namespace
+
+cb_status cb_geometry_set_loop_name(cb_geometry* g, int32_t loop, const char* name) {
+    return set_part_name(g, false, loop, name, "cb_geometry_set_loop_name");
+}
+
+cb_status cb_geometry_set_feature_name(cb_geometry* g, int32_t feature, const char* name) {
+    return set_part_name(g, true, feature, name, "cb_geometry_set_feature_name");
+}
+
 cb_status cb_geometry_validate(cb_geometry* g) {
     if (!g) return CB_ERR_USAGE;
     if (g->domain.validated) {
@@ -488,6 +641,13 @@ cb_status cb_geometry_counts(const cb_geometry* g, int32_t* loops, int32_t* feat
     const Domain* d = validated(g);
     if (!d) return view_error(g, "cb_geometry_counts: the geometry is not validated");
     clear_error(g->ctx);
+    if (d->is_surface()) {
+        if (loops) *loops = int32_t(d->surface->loops.size());
+        if (features) *features = int32_t(d->surface->features.size());
+        if (corners) *corners = int32_t(d->surface->corners.size());
+        if (metric_samples) *metric_samples = 0;
+        return CB_OK;
+    }
     if (loops) *loops = int32_t(d->loops.size());
     if (features) *features = int32_t(d->features.size());
     if (corners) *corners = int32_t(d->corners.size());
@@ -498,6 +658,8 @@ cb_status cb_geometry_counts(const cb_geometry* g, int32_t* loops, int32_t* feat
 cb_status cb_geometry_loop(const cb_geometry* g, int32_t loop, const double** xy, int32_t* n) {
     const Domain* d = validated(g);
     if (!d) return view_error(g, "cb_geometry_loop: the geometry is not validated");
+    if (d->is_surface())
+        return view_error(g, "cb_geometry_loop: the geometry is a triangulated surface: see cb_geometry_surface_loop");
     if (loop < 0 || loop >= int32_t(d->loops.size()))
         return view_error(g, "cb_geometry_loop: loop index out of range");
     clear_error(g->ctx);
@@ -510,6 +672,8 @@ cb_status cb_geometry_loop(const cb_geometry* g, int32_t loop, const double** xy
 cb_status cb_geometry_feature(const cb_geometry* g, int32_t feature, const double** xy, int32_t* n) {
     const Domain* d = validated(g);
     if (!d) return view_error(g, "cb_geometry_feature: the geometry is not validated");
+    if (d->is_surface())
+        return view_error(g, "cb_geometry_feature: the geometry is a triangulated surface: see cb_geometry_surface_feature");
     if (feature < 0 || feature >= int32_t(d->features.size()))
         return view_error(g, "cb_geometry_feature: feature index out of range");
     clear_error(g->ctx);
@@ -523,6 +687,8 @@ cb_status cb_geometry_corner(const cb_geometry* g, int32_t corner, int32_t* loop
                              double* angle_deg, int32_t* n_c) {
     const Domain* d = validated(g);
     if (!d) return view_error(g, "cb_geometry_corner: the geometry is not validated");
+    if (d->is_surface())
+        return view_error(g, "cb_geometry_corner: the geometry is a triangulated surface: see cb_geometry_surface_corner");
     if (corner < 0 || corner >= int32_t(d->corners.size()))
         return view_error(g, "cb_geometry_corner: corner index out of range");
     clear_error(g->ctx);
@@ -546,8 +712,180 @@ cb_status cb_geometry_measures(const cb_geometry* g, double* area, double* targe
 cb_status cb_geometry_write(const cb_geometry* g, const char** text, size_t* length) {
     const Domain* d = validated(g);
     if (!d) return view_error(g, "cb_geometry_write: the geometry is not validated");
+    if (d->is_surface()) {
+        if (text) *text = nullptr;
+        char message[Failure::kMessageCapacity];
+        std::snprintf(message, sizeof message,
+                      "%.200s: error: writing a triangulated surface as format v1 is not implemented yet", d->name.c_str());
+        return set_error(g->ctx, Status::not_implemented, {}, message);
+    }
     return render(g->ctx, text, length, "cb_geometry_write: text is NULL",
                   [&](std::pmr::string& out) { write_cbg(*d, out); });
+}
+
+namespace {
+
+// The name in effect: a validated geometry's, whose numbering is final and whose parts all
+// hold their names (validation gives the default ones), so that no view allocates.
+cb_status part_name(const cb_geometry* g, bool feature, int32_t index, const char** name, const char* what) {
+    char message[Failure::kMessageCapacity];
+    const Domain* d = validated(g);
+    if (!d) {
+        std::snprintf(message, sizeof message, "%s: the geometry is not validated", what);
+        return view_error(g, message);
+    }
+    if (d->is_surface()) {
+        std::snprintf(message, sizeof message, "%s: a triangulated surface's loops and features have no names yet", what);
+        return view_error(g, message);
+    }
+    if (index < 0 || index >= int32_t(feature ? d->features.size() : d->loops.size())) {
+        std::snprintf(message, sizeof message, "%s: %s index out of range", what, feature ? "feature" : "loop");
+        return view_error(g, message);
+    }
+    if (!name) {
+        std::snprintf(message, sizeof message, "%s: name is NULL", what);
+        return view_error(g, message);
+    }
+    clear_error(g->ctx);
+    *name = (feature ? d->features[std::size_t(index)].name : d->loops[std::size_t(index)].name).c_str();
+    return CB_OK;
+}
+
+}  // namespace
+
+cb_status cb_geometry_loop_name(const cb_geometry* g, int32_t loop, const char** name) {
+    return part_name(g, false, loop, name, "cb_geometry_loop_name");
+}
+
+cb_status cb_geometry_feature_name(const cb_geometry* g, int32_t feature, const char** name) {
+    return part_name(g, true, feature, name, "cb_geometry_feature_name");
+}
+
+/* ------------------------------------------------------------ surfaces -- */
+
+namespace {
+
+// The surface a view reads, or a usage error naming the call.
+const Surface* surface_of(const cb_geometry* g, const char* what, cb_status* status) {
+    if (!g) {
+        *status = CB_ERR_USAGE;
+        return nullptr;
+    }
+    if (!g->domain.is_surface()) {
+        char message[128];
+        std::snprintf(message, sizeof message, "%s: the geometry is planar, not a triangulated surface", what);
+        *status = usage(g->ctx, message);
+        return nullptr;
+    }
+    clear_error(g->ctx);
+    return g->domain.surface;
+}
+
+cb_status surface_index_error(const cb_geometry* g, const char* what, int32_t i, std::size_t n, const char* things) {
+    char message[160];
+    std::snprintf(message, sizeof message, "%s: index %d out of range: the surface has %zu %s", what, int(i), n,
+                  things);
+    return usage(g->ctx, message);
+}
+
+}  // namespace
+
+cb_status cb_geometry_is_surface(const cb_geometry* g, int32_t* is_surface) {
+    if (!g) return CB_ERR_USAGE;
+    if (!is_surface) return usage(g->ctx, "cb_geometry_is_surface: is_surface is NULL");
+    clear_error(g->ctx);
+    *is_surface = g->domain.is_surface() ? 1 : 0;
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_summary(const cb_geometry* g, int32_t* n_vertices, int32_t* n_triangles,
+                                      int32_t* euler_characteristic, int32_t* input_faces,
+                                      int32_t* welded_vertices, double* total_gaussian_curvature,
+                                      double* total_boundary_turning) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_summary", &st);
+    if (!s) return st;
+    if (n_vertices) *n_vertices = s->vertex_count();
+    if (n_triangles) *n_triangles = s->triangle_count();
+    if (euler_characteristic) *euler_characteristic = s->euler_characteristic;
+    if (input_faces) *input_faces = s->input_faces;
+    if (welded_vertices) *welded_vertices = s->welded_vertices;
+    if (total_gaussian_curvature) *total_gaussian_curvature = s->total_gaussian_curvature;
+    if (total_boundary_turning) *total_boundary_turning = s->total_boundary_turning;
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_mesh(const cb_geometry* g, const double** xyz, const int32_t** triangles,
+                                   const int32_t** neighbours, const int32_t** edge_tags) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are handed out as n x 3 doubles");
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_mesh", &st);
+    if (!s) return st;
+    if (xyz) *xyz = reinterpret_cast<const double*>(s->points.data());
+    if (triangles) *triangles = s->triangles.data();
+    if (neighbours) *neighbours = s->neighbours.data();
+    if (edge_tags) *edge_tags = s->edge_tags.data();
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_loop(const cb_geometry* g, int32_t loop, const int32_t** vertices, int32_t* n) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_loop", &st);
+    if (!s) return st;
+    if (loop < 0 || std::size_t(loop) >= s->loops.size())
+        return surface_index_error(g, "cb_geometry_surface_loop", loop, s->loops.size(), "loops");
+    const SurfaceLoop& l = s->loops[std::size_t(loop)];
+    if (vertices) *vertices = l.vertices.data();
+    if (n) *n = int32_t(l.vertices.size());
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_feature(const cb_geometry* g, int32_t feature, const int32_t** vertices,
+                                      int32_t* n, int32_t* closed) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_feature", &st);
+    if (!s) return st;
+    if (feature < 0 || std::size_t(feature) >= s->features.size())
+        return surface_index_error(g, "cb_geometry_surface_feature", feature, s->features.size(), "features");
+    const SurfaceFeature& f = s->features[std::size_t(feature)];
+    if (vertices) *vertices = f.vertices.data();
+    if (n) *n = int32_t(f.vertices.size());
+    if (closed) *closed = f.closed ? 1 : 0;
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_corner(const cb_geometry* g, int32_t corner, int32_t* vertex, int32_t* from,
+                                     int32_t* to, double* angle_deg, int32_t* n_c) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_corner", &st);
+    if (!s) return st;
+    if (corner < 0 || std::size_t(corner) >= s->corners.size())
+        return surface_index_error(g, "cb_geometry_surface_corner", corner, s->corners.size(), "corners");
+    const SurfaceCorner& c = s->corners[std::size_t(corner)];
+    if (vertex) *vertex = c.vertex;
+    if (from) *from = c.from;
+    if (to) *to = c.to;
+    if (angle_deg) *angle_deg = c.angle * 180 / kPi;
+    if (n_c) *n_c = c.n;
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_curvature(const cb_geometry* g, const double** angle_defect) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_curvature", &st);
+    if (!s) return st;
+    if (angle_defect) *angle_defect = s->angle_defect.data();
+    return CB_OK;
+}
+
+cb_status cb_geometry_surface_origin(const cb_geometry* g, const int32_t** input_point,
+                                     const int32_t** input_triangle) {
+    cb_status st = CB_OK;
+    const Surface* s = surface_of(g, "cb_geometry_surface_origin", &st);
+    if (!s) return st;
+    if (input_point) *input_point = s->source_point.data();
+    if (input_triangle) *input_triangle = s->source_triangle.data();
+    return CB_OK;
 }
 
 /* ------------------------------------------------------------- results -- */
@@ -697,6 +1035,12 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         if (!d.validated) validate_domain(d);
         if (!progress(o, CB_STAGE_GEOMETRY, 1.0))
             throw Failure(Status::cancelled, {}, "cancelled by the progress callback after geometry");
+        // Never a silent skip: the stages after geometry need the surface triangulation.
+        if (d.is_surface() && o.until > CB_STAGE_GEOMETRY)
+            fail(Status::not_implemented, {},
+                 "%.200s: error: surface triangulation (remeshing) is not implemented yet: a triangulated "
+                 "surface runs to the geometry stage only (until = CB_STAGE_GEOMETRY, crossblock --until geometry)",
+                 d.name.c_str());
         void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
         cb_result* run = new (p) cb_result;
         run->ctx = ctx;
@@ -757,6 +1101,13 @@ cb_status cb_result_report(cb_result* r, const char** json, size_t* length) {
 
 cb_status cb_result_svg(cb_result* r, const char** svg, size_t* length) {
     if (!r) return CB_ERR_USAGE;
+    if (r->geometry->domain.is_surface()) {
+        if (svg) *svg = nullptr;
+        char message[Failure::kMessageCapacity];
+        std::snprintf(message, sizeof message, "%.200s: error: an SVG picture of a triangulated surface is not "
+                      "implemented yet", r->geometry->domain.name.c_str());
+        return set_error(r->ctx, Status::not_implemented, {}, message);
+    }
     return render(r->ctx, svg, length, "cb_result_svg: svg is NULL", [&](std::pmr::string& out) {
         if (r->quads)
             write_quadmesh_svg(r->geometry->domain, *r->layout, *r->quads, out);
@@ -1165,5 +1516,13 @@ cb_status cb_result_plot3d(cb_result* r, const char** text, size_t* length) {
 
 cb_status cb_result_connectivity(cb_result* r, const char** text, size_t* length) {
     return grid_file(r, text, length, "cb_result_connectivity",
-                     [&](const QuadMesh& m, std::pmr::string& out) { write_connectivity(*r->layout, m, out); });
+                     [&](const QuadMesh& m, std::pmr::string& out) {
+                         write_connectivity(r->geometry->domain, *r->layout, m, out);
+                     });
+}
+
+cb_status cb_result_su2(cb_result* r, const char** text, size_t* length) {
+    return grid_file(r, text, length, "cb_result_su2", [&](const QuadMesh& m, std::pmr::string& out) {
+        write_su2(r->geometry->domain, *r->layout, m, out);
+    });
 }

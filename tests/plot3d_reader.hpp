@@ -25,6 +25,7 @@ struct ConnectivityEntry {
     int32_t other_grid = 0, other_side = 0, other_first = 0, other_last = 0;  // kind to_grid
     int32_t loop = -1;     // kind on_loop
     int32_t feature = -1;  // kind on_lone_feature, or a grid run's "feature F"
+    std::string name;      // after the loop's or feature's number, where the part has one
     int32_t line = 0;      // 1-based, for messages
 };
 
@@ -73,6 +74,15 @@ inline bool parse_int(const std::string& token, int32_t& value) {
     const char* end = token.data() + token.size();
     const auto result = std::from_chars(token.data(), end, value);
     return !token.empty() && result.ec == std::errc() && result.ptr == end;
+}
+
+// [A-Za-z_][A-Za-z0-9_.-]*: the names of loops and features (docs/geometry-format.md).
+inline bool is_name(const std::string& token) {
+    auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+    if (token.empty() || !letter(token[0])) return false;
+    for (char c : token)
+        if (!letter(c) && !(c >= '0' && c <= '9') && c != '.' && c != '-') return false;
+    return true;
 }
 
 inline bool parse_double(const std::string& token, double& value) {
@@ -130,7 +140,8 @@ inline std::string read_plot3d(const std::string& text, std::vector<Plot3dGrid>&
 
 // "# crossblock block connectivity 1", the grid count, then run lines (and '#' comment lines).
 // Checks the syntax and the ranges that need no grid dimensions: grids 1..count, sides 1..4,
-// first < last, first >= 1, other_first != other_last, loops and features >= 0.
+// first < last, first >= 1, other_first != other_last, loops and features >= 0; a name after
+// a loop's or feature's number, if any, of the characters a name may have.
 inline std::string read_connectivity(const std::string& text, int32_t& grid_count, std::vector<ConnectivityEntry>& entries) {
     using namespace reader_detail;
     entries.clear();
@@ -153,23 +164,26 @@ inline std::string read_connectivity(const std::string& text, int32_t& grid_coun
             return where + "grid, side or range out of bounds";
         if (t[5] == "grid") {
             e.kind = ConnectivityEntry::to_grid;
-            if ((t.size() != 10 && t.size() != 12) || !parse_int(t[6], e.other_grid) || !parse_int(t[7], e.other_side) ||
-                !parse_int(t[8], e.other_first) || !parse_int(t[9], e.other_last))
-                return where + "not 'grid g2 s2 k1 k2 [feature F]'";
+            if ((t.size() != 10 && t.size() != 12 && t.size() != 13) || !parse_int(t[6], e.other_grid) ||
+                !parse_int(t[7], e.other_side) || !parse_int(t[8], e.other_first) || !parse_int(t[9], e.other_last))
+                return where + "not 'grid g2 s2 k1 k2 [feature F [NAME]]'";
             if (e.other_grid < 1 || e.other_grid > grid_count || e.other_side < 1 || e.other_side > 4 ||
                 e.other_first < 1 || e.other_last < 1 || e.other_first == e.other_last)
                 return where + "partner grid, side or range out of bounds";
-            if (t.size() == 12 && (t[10] != "feature" || !parse_int(t[11], e.feature) || e.feature < 0))
+            if (t.size() >= 12 && (t[10] != "feature" || !parse_int(t[11], e.feature) || e.feature < 0))
                 return where + "not 'feature F' after the partner";
-        } else if (t[5] == "boundary" && t.size() == 8 && t[6] == "loop") {
+            if (t.size() == 13) e.name = t[12];
+        } else if (t[5] == "boundary" && (t.size() == 8 || t.size() == 9) && t[6] == "loop") {
             e.kind = ConnectivityEntry::on_loop;
             if (!parse_int(t[7], e.loop) || e.loop < 0) return where + "not a loop index";
-        } else if (t[5] == "boundary" && t.size() == 8 && t[6] == "feature") {
+        } else if (t[5] == "boundary" && (t.size() == 8 || t.size() == 9) && t[6] == "feature") {
             e.kind = ConnectivityEntry::on_lone_feature;
             if (!parse_int(t[7], e.feature) || e.feature < 0) return where + "not a feature index";
         } else {
             return where + "neither 'grid' nor 'boundary loop' nor 'boundary feature'";
         }
+        if (t[5] == "boundary" && t.size() == 9) e.name = t[8];
+        if ((t.size() == 9 || t.size() == 13) && !is_name(e.name)) return where + "'" + e.name + "' is not a name";
         entries.push_back(e);
     }
     return "";

@@ -1,4 +1,4 @@
-// Test helper: strict little readers of Gmsh MSH 4.1 ASCII and legacy VTK unstructured grids, and an SVG tag balance check, to read the writers' files back.
+// Test helper: strict little readers of Gmsh MSH 4.1 ASCII, legacy VTK unstructured grids and SU2 native meshes, and an SVG tag balance check, to read the writers' files back.
 //
 // They know only what the formats say (not the writers' code), and they refuse whatever
 // they do not understand: a wrong count, a number that is not one, a missing end marker,
@@ -275,10 +275,12 @@ struct VtkFile {
     std::vector<int32_t> cell_types;
     std::map<std::string, std::vector<double>> cell_data, point_data;  // SCALARS, one component
     std::map<std::string, std::string> data_type;                      // array name -> "int", "double", ...
+    std::map<std::string, std::vector<int64_t>> field_data;            // the dataset's FIELD int arrays, flat
 };
 
 // "# vtk DataFile Version 2.0 or 3.0", a title line, ASCII, DATASET UNSTRUCTURED_GRID, then
-// POINTS, CELLS, CELL_TYPES and CELL_DATA / POINT_DATA sections of one-component SCALARS.
+// POINTS, CELLS, CELL_TYPES, the dataset's field data (at most one FIELD of int arrays) and
+// CELL_DATA / POINT_DATA sections of one-component SCALARS.
 inline std::string read_vtk(const std::string& text, VtkFile& f) {
     Words w(text);
     std::string_view first = w.rest_of_line();
@@ -320,9 +322,28 @@ inline std::string read_vtk(const std::string& text, VtkFile& f) {
     std::map<std::string, std::vector<double>>* arrays = nullptr;
     int64_t values = 0;
     bool had_cell_data = false, had_point_data = false;
+    bool had_field = false;
     while (!w.at_end()) {
         std::string_view keyword = w.next();
-        if (keyword == "CELL_DATA" || keyword == "POINT_DATA") {
+        if (keyword == "FIELD") {
+            // The dataset's: after the cells, before any CELL_DATA or POINT_DATA.
+            if (had_field || arrays) return "FIELD twice, or after the cell or point data" + w.where();
+            had_field = true;
+            int64_t count = 0;
+            if (w.next().empty() || !w.integer(count) || count < 0) return "FIELD: no name or array count" + w.where();
+            for (int64_t k = 0; k < count; ++k) {
+                std::string name(w.next());
+                int64_t components = 0, tuples = 0;
+                if (name.empty() || !w.integer(components) || !w.integer(tuples) || components < 1 || tuples < 0)
+                    return "FIELD: a bad array header" + w.where();
+                if (w.next() != "int") return "FIELD: only int arrays are read" + w.where();
+                if (f.field_data.count(name)) return "FIELD: array " + name + " twice" + w.where();
+                std::vector<int64_t> values(std::size_t(components * tuples), 0);
+                for (int64_t& v : values)
+                    if (!w.integer(v)) return "FIELD " + name + ": not an integer" + w.where();
+                f.field_data[name] = std::move(values);
+            }
+        } else if (keyword == "CELL_DATA" || keyword == "POINT_DATA") {
             const bool cell = keyword == "CELL_DATA";
             bool& had = cell ? had_cell_data : had_point_data;
             if (had) return std::string(keyword) + " twice" + w.where();
@@ -356,6 +377,137 @@ inline std::string read_vtk(const std::string& text, VtkFile& f) {
             return "unexpected " + std::string(keyword) + w.where();
         }
     }
+    return {};
+}
+
+// --- SU2 native mesh ----------------------------------------------------------------------
+
+struct Su2Marker {
+    std::string tag;
+    std::vector<std::array<int64_t, 2>> lines;  // its line elements' point indices
+};
+
+struct Su2File {
+    std::vector<std::array<int64_t, 4>> quads;  // NELEM's elements, all quads, in file order
+    std::vector<std::array<double, 2>> points;  // NPOIN's, in order: point i is line i
+    std::vector<Su2Marker> markers;
+};
+
+namespace detail {
+
+// The lines of a text as whitespace-separated words; blank lines dropped, each keeps its number.
+struct Su2Lines {
+    std::vector<std::vector<std::string_view>> words;
+    std::vector<int32_t> number;
+    std::size_t at = 0;
+
+    explicit Su2Lines(std::string_view text) {
+        int32_t line = 0;
+        std::size_t start = 0;
+        while (start < text.size()) {
+            std::size_t end = text.find('\n', start);
+            if (end == std::string_view::npos) end = text.size();
+            ++line;
+            std::vector<std::string_view> w;
+            Words split(text.substr(start, end - start));
+            while (!split.at_end()) w.push_back(split.next());
+            if (!w.empty()) {
+                words.push_back(std::move(w));
+                number.push_back(line);
+            }
+            start = end + 1;
+        }
+    }
+    bool done() const { return at >= words.size(); }
+    std::string where() const { return " (line " + std::to_string(done() ? -1 : number[at]) + ")"; }
+};
+
+template <class Int>
+bool su2_integer(std::string_view w, Int& v) {
+    auto r = std::from_chars(w.data(), w.data() + w.size(), v);
+    return !w.empty() && r.ec == std::errc() && r.ptr == w.data() + w.size();
+}
+
+// A "KEY= n" line, n >= 0.
+inline bool su2_count(Su2Lines& in, const char* key, int64_t& n) {
+    if (in.done()) return false;
+    const auto& w = in.words[in.at];
+    if (w.size() != 2 || w[0] != key || !su2_integer(w[1], n) || n < 0) return false;
+    ++in.at;
+    return true;
+}
+
+}  // namespace detail
+
+// "NDIME= 2", then NELEM= (quads only: "9 a b c d" with the element's index after or not),
+// NPOIN= ("x y", with the point's index after or not), NMARK= (each "MARKER_TAG= tag",
+// "MARKER_ELEMS= n", n lines "3 a b"), in that order, the order SU2's own example writes;
+// an index given must be the element's or point's place (0-based), point numbers must be
+// points of NPOIN, tags distinct; nothing else.
+inline std::string read_su2(const std::string& text, Su2File& f) {
+    using detail::su2_integer;
+    detail::Su2Lines in(text);
+    int64_t n = 0;
+    if (!detail::su2_count(in, "NDIME=", n) || n != 2) return "no 'NDIME= 2' first" + in.where();
+    if (!detail::su2_count(in, "NELEM=", n)) return "no NELEM=" + in.where();
+    for (int64_t e = 0; e < n; ++e, ++in.at) {
+        if (in.done()) return "NELEM: fewer elements than it says";
+        const auto& w = in.words[in.at];
+        int32_t type = 0;
+        if (w.empty() || !su2_integer(w[0], type) || type != 9) return "NELEM: an element that is not a quad (9)" + in.where();
+        if (w.size() != 5 && w.size() != 6) return "NELEM: a quad of other than 4 points" + in.where();
+        std::array<int64_t, 4> q{};
+        for (std::size_t k = 0; k < 4; ++k)
+            if (!su2_integer(w[k + 1], q[k]) || q[k] < 0) return "NELEM: a bad point index" + in.where();
+        int64_t index = -1;
+        if (w.size() == 6 && (!su2_integer(w[5], index) || index != e)) return "NELEM: an element index out of place" + in.where();
+        f.quads.push_back(q);
+    }
+    if (!detail::su2_count(in, "NPOIN=", n)) return "no NPOIN= after the elements" + in.where();
+    for (int64_t i = 0; i < n; ++i, ++in.at) {
+        if (in.done()) return "NPOIN: fewer points than it says";
+        const auto& w = in.words[in.at];
+        if (w.size() != 2 && w.size() != 3) return "NPOIN: not 'x y [index]'" + in.where();
+        std::array<double, 2> p{};
+        for (std::size_t k = 0; k < 2; ++k) {
+            auto r = std::from_chars(w[k].data(), w[k].data() + w[k].size(), p[k]);
+            if (r.ec != std::errc() || r.ptr != w[k].data() + w[k].size()) return "NPOIN: a bad coordinate" + in.where();
+        }
+        int64_t index = -1;
+        if (w.size() == 3 && (!su2_integer(w[2], index) || index != i)) return "NPOIN: a point index out of place" + in.where();
+        f.points.push_back(p);
+    }
+    const int64_t points = n;
+    for (const auto& q : f.quads)
+        for (int64_t v : q)
+            if (v >= points) return "NELEM: a quad of a point NPOIN has not";
+    if (!detail::su2_count(in, "NMARK=", n)) return "no NMARK= after the points" + in.where();
+    std::set<std::string> tags;
+    for (int64_t k = 0; k < n; ++k) {
+        if (in.done()) return "NMARK: fewer markers than it says";
+        Su2Marker marker;
+        const auto& w = in.words[in.at];
+        if (w.size() != 2 || w[0] != "MARKER_TAG=") return "no 'MARKER_TAG= tag'" + in.where();
+        marker.tag = std::string(w[1]);
+        if (!tags.insert(marker.tag).second) return "the tag " + marker.tag + " twice" + in.where();
+        ++in.at;
+        int64_t elements = 0;
+        if (!detail::su2_count(in, "MARKER_ELEMS=", elements)) return "no MARKER_ELEMS= after the tag" + in.where();
+        for (int64_t e = 0; e < elements; ++e, ++in.at) {
+            if (in.done()) return "MARKER_ELEMS: fewer elements than it says";
+            const auto& l = in.words[in.at];
+            int32_t type = 0;
+            std::array<int64_t, 2> line{};
+            if (l.size() != 3 || !su2_integer(l[0], type) || type != 3 || !su2_integer(l[1], line[0]) ||
+                !su2_integer(l[2], line[1]))
+                return "a marker element that is not '3 a b'" + in.where();
+            if (line[0] < 0 || line[0] >= points || line[1] < 0 || line[1] >= points)
+                return "a marker line of a point NPOIN has not" + in.where();
+            marker.lines.push_back(line);
+        }
+        f.markers.push_back(std::move(marker));
+    }
+    if (!in.done()) return "text after the markers" + in.where();
     return {};
 }
 

@@ -1551,14 +1551,13 @@ TEST_CASE("capi: cb_geometry_load: examples, missing files, unknown and unsuppor
     CHECK(cb_geometry_load(ctx, "examples/geometries/square.txt", &g) == CB_ERR_USAGE);
     CHECK(contains(errmsg(ctx), "square.txt"));
     CHECK(cb_geometry_load(ctx, "Makefile", &g) == CB_ERR_USAGE);
-    for (const char* surface : {"wing.obj", "wing.off", "wing.stl", "WING.OBJ"}) {
+    for (const char* surface : {"wing.obj", "wing.off", "wing.ply", "wing.stl", "wing.msh", "WING.OBJ"}) {
         CAPTURE(std::string(surface));
         g = reinterpret_cast<cb_geometry*>(&ctx);
-        // Not implemented whether or not the file exists: the type decides.
-        CHECK(cb_geometry_load(ctx, surface, &g) == CB_ERR_NOT_IMPLEMENTED);
+        // A surface type is read (tests/test_surface_capi.cpp), so a missing one is an I/O error.
+        CHECK(cb_geometry_load(ctx, surface, &g) == CB_ERR_IO);
         CHECK(g == nullptr);
         CHECK(contains(errmsg(ctx), surface));
-        CHECK(contains(errmsg(ctx), "not implemented"));
     }
     // An uppercase extension is still .cbg, so a missing one is an I/O error, not a usage one.
     CHECK(cb_geometry_load(ctx, "examples/geometries/SQUARE.CBG", &g) == CB_ERR_IO);

@@ -1,4 +1,4 @@
-// The writers of src/io given divisions (design §7): the report's keys, the SVG's labels, dashed collapsed arcs and transition outlines, the VTK's arrays.
+// The writers of src/io given divisions (design §7): the report's keys, the SVG's labels, dashed collapsed arcs and transition outlines, the VTK's arrays and the names of the parts (issue 16).
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "io/report.hpp"
 #include "io/svg.hpp"
 #include "layout_run.hpp"
+#include "quad_file_readers.hpp"
 
 using crossblock::ArcKind;
 using crossblock::Divisions;
@@ -142,4 +143,61 @@ TEST_CASE("io: the report and the VTK file carry the transition blocks and the c
     crossblock::write_layout_vtk(run.domain, l, nullptr, plain);
     CHECK(std::string(plain).find("SCALARS divisions") == std::string::npos);
     CHECK(std::string(plain).find("SCALARS target") == std::string::npos);
+}
+
+TEST_CASE("io: a named domain's layout VTK names every loop and feature in its field data, an unnamed one's has none") {
+    const std::string body = "size 0.2\nrect -2 -1 2 1 farfield\ncircle 0 0 0.3\nfeature wake\n p 0.6 0\n p 1.5 0\nend\n";
+    cbtest::LayoutRun named("crossblock 1\n" + body);
+    REQUIRE_MESSAGE(named.error.empty(), named.error);
+    std::pmr::string out(&named.arena);
+    crossblock::write_layout_vtk(named.domain, *named.layout, nullptr, out);
+    const std::string vtk(out);
+    cbtest::VtkFile f;
+    REQUIRE(cbtest::read_vtk(vtk, f) == "");
+    // Each part's array: its arc_kind and arc_ref, the unnamed hole by its default name.
+    const int64_t boundary = int64_t(ArcKind::boundary), feature = int64_t(ArcKind::feature);
+    CHECK(f.field_data.size() == 3);
+    CHECK(f.field_data["farfield"] == std::vector<int64_t>{boundary, 0});
+    CHECK(f.field_data["loop_1"] == std::vector<int64_t>{boundary, 1});
+    CHECK(f.field_data["wake"] == std::vector<int64_t>{feature, 0});
+    // Every arc on a loop or feature is found by one of the names.
+    const auto& kinds = f.cell_data["arc_kind"];
+    const auto& refs = f.cell_data["arc_ref"];
+    for (std::size_t a = 0; a < named.layout->arcs.size(); ++a) {
+        if (kinds[a] == double(ArcKind::interior)) continue;
+        int32_t found = 0;
+        for (const auto& [name, pair] : f.field_data) found += double(pair[0]) == kinds[a] && double(pair[1]) == refs[a];
+        CHECK(found == 1);
+    }
+
+    // Without names: the same file but for the field data, which it has not.
+    cbtest::LayoutRun plain("crossblock 1\nsize 0.2\nrect -2 -1 2 1\ncircle 0 0 0.3\nfeature\n p 0.6 0\n p 1.5 0\nend\n");
+    REQUIRE_MESSAGE(plain.error.empty(), plain.error);
+    std::pmr::string plain_out(&plain.arena);
+    crossblock::write_layout_vtk(plain.domain, *plain.layout, nullptr, plain_out);
+    const std::string unnamed(plain_out);
+    CHECK(unnamed.find("FIELD") == std::string::npos);
+    const std::size_t field = vtk.find("FIELD FieldData 3\n"), cell_data = vtk.find("CELL_DATA ");
+    REQUIRE(field != std::string::npos);
+    REQUIRE(cell_data > field);
+    CHECK(vtk.substr(0, field) + vtk.substr(cell_data) == unnamed);
+
+    // The triangles' MSH file: a physical group per loop and feature under its name.
+    std::pmr::string msh(&named.arena);
+    crossblock::write_trimesh_msh(named.domain, *named.mesh, msh);
+    cbtest::MshFile m;
+    REQUIRE(cbtest::read_msh(std::string(msh), m) == "");
+    CHECK(m.physical_names.size() == 4);
+    CHECK(m.physical_names["farfield"] == std::make_pair(1, 1));
+    CHECK(m.physical_names["loop_1"] == std::make_pair(1, 2));
+    CHECK(m.physical_names["wake"] == std::make_pair(1, 3));
+    CHECK(m.physical_names["domain"] == std::make_pair(2, 1));
+
+    // The report lists the names index by index, the default ones too.
+    crossblock::RunSummary summary;
+    summary.domain = &named.domain;
+    std::pmr::string report(&named.arena);
+    crossblock::write_report(summary, report);
+    CHECK(std::string(report).find("\"loop_names\": [\"farfield\", \"loop_1\"], \"feature_names\": [\"wake\"]") !=
+          std::string::npos);
 }

@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "domains.hpp"
+#include "named_parts.hpp"
 #include "read_domain.hpp"
 #include "geometry/domain.hpp"
 #include "geometry/limits.hpp"
 #include "geometry/parse.hpp"
+#include "geometry/part_names.hpp"
 
 using namespace std::string_literals;
 using crossblock::Domain;
@@ -63,6 +65,8 @@ void require_same_domain(const Domain& a, const Domain& b) {
     REQUIRE(a.loops.size() == b.loops.size());
     for (std::size_t i = 0; i < a.loops.size(); ++i) {
         CAPTURE(i);
+        CHECK(a.loops[i].name == b.loops[i].name);
+        CHECK(a.loops[i].named == b.loops[i].named);
         REQUIRE(a.loops[i].points.size() == b.loops[i].points.size());
         for (std::size_t k = 0; k < a.loops[i].points.size(); ++k) {
             CAPTURE(k);
@@ -72,6 +76,8 @@ void require_same_domain(const Domain& a, const Domain& b) {
     }
     REQUIRE(a.features.size() == b.features.size());
     for (std::size_t i = 0; i < a.features.size(); ++i) {
+        CHECK(a.features[i].name == b.features[i].name);
+        CHECK(a.features[i].named == b.features[i].named);
         REQUIRE(a.features[i].points.size() == b.features[i].points.size());
         for (std::size_t k = 0; k < a.features[i].points.size(); ++k)
             CHECK(same_bits(a.features[i].points[k], b.features[i].points[k]));
@@ -257,6 +263,27 @@ std::vector<BadInput> bad_inputs() {
         {"feature folding back", kHead + "rect 0 0 4 4\nfeature\n  p 1 1\n  p 2 2\n  p 1.5 1.5\nend\n", G, 5, 3, "overlaps the feature segment from line 4"},
         {"feature with 1 point", kHead + "rect 0 0 4 4\nfeature\n  p 1 1\nend\n", G, 3, 1, "at least 2 points, found 1"},
         {"feature with repeated point", kHead + "rect 0 0 4 4\nfeature\n  p 1 1\n  p 2 2\n  p 2 2\nend\n", G, 6, 3, "feature vertex at line 6 repeats"},
+        // names (issue 16): "rect 0 0 1 1 " and "circle 0 0 1 " put a name at column 14
+        {"name starting with '-'", kHead + "loop -wall\n", P, 2, 6, "unexpected '-wall' after 'loop' (a name starts with a letter or '_')"},
+        {"rect name that is a number", kHead + "rect 0 0 1 1 2\n", P, 2, 14, "unexpected '2' after 'rect x0 y0 x1 y1'"},
+        {"name with a '$'", kHead + "rect 0 0 1 1 wall$\n", P, 2, 14, "'wall$' is not a name: a name holds only letters, digits"},
+        {"feature name with a comma", kHead + "rect 0 0 4 4\nfeature cut,1\n", P, 3, 9, "'cut,1' is not a name"},
+        {"name with a byte beyond ASCII", kHead + "loop w\xc3\xa9\n", P, 2, 6, "is not a name"},
+        {"name inf", kHead + "rect 0 0 1 1 inf\n", P, 2, 14, "'inf' is not a name: a name is never a number"},
+        {"name NaN", kHead + "loop NaN\n", P, 2, 6, "never a number"},
+        {"circle named Infinity", kHead + "circle 0 0 1 Infinity\n", P, 2, 14, "never a number"},
+        {"circle named inf after its count", kHead + "circle 0 0 1 8 INF\n", P, 2, 16, "never a number"},
+        {"reserved name loop_3", kHead + "rect 0 0 4 4\nfeature loop_3\n", P, 3, 9, "names of the parts without one"},
+        {"reserved name feature_0", kHead + "rect 0 0 1 1 feature_0\n", P, 2, 14, "names of the parts without one"},
+        {"reserved name with leading zeros", kHead + "loop loop_007\n", P, 2, 6, "names of the parts without one"},
+        {"name given twice", kHead + "rect 0 0 4 4 wall\nrect 1 1 2 2 wall\n", P, 3, 14, "the name 'wall' is already given at line 2, column 14"},
+        {"loop and feature of one name", kHead + "loop wall\n p 0 0\n p 4 0\n p 0 4\nend\nfeature wall\n", P, 7, 9, "already given at line 2, column 6"},
+        {"circle and rect of one name", kHead + "circle 0 0 9 32 hull\n  rect -1 -1 1 1   hull\n", P, 3, 20, "already given at line 2, column 17"},
+        {"token after a loop's name", kHead + "loop wall x\n", P, 2, 11, "unexpected 'x' after 'loop name'"},
+        {"token after a feature's name", kHead + "rect 0 0 4 4\nfeature cut 1\n", P, 3, 13, "unexpected '1' after 'feature name'"},
+        {"circle count after its name", kHead + "circle 0 0 1 wall 8\n", P, 2, 19, "unexpected '8' after 'circle x y r [points] [name]'"},
+        {"circle with two names", kHead + "circle 0 0 1 8 a b\n", P, 2, 18, "unexpected 'b' after 'circle x y r [points] [name]'"},
+        {"rect with two names", kHead + "rect 0 0 1 1 a b\n", P, 2, 16, "unexpected 'b' after 'rect x0 y0 x1 y1 [name]'"},
     };
     return t;
 }
@@ -797,4 +824,118 @@ TEST_CASE("round trip: 200 random domains with holes, features, marks and metric
         ++checked;
     }
     CHECK(checked == 200);
+}
+
+namespace {
+
+std::string name_of_loop(const Domain& d, int32_t i) {
+    std::pmr::string out(std::pmr::new_delete_resource());
+    crossblock::append_loop_name(d, i, out);
+    return std::string(out);
+}
+
+std::string name_of_feature(const Domain& d, int32_t j) {
+    std::pmr::string out(std::pmr::new_delete_resource());
+    crossblock::append_feature_name(d, j, out);
+    return std::string(out);
+}
+
+}  // namespace
+
+TEST_CASE("names: each statement's name stays with its part, the unnamed are loop_<i> / feature_<j> in validated order") {
+    // A hole first, the outer loop second and unnamed: validation moves it to loops[0], loop_0,
+    // and the others keep their order behind it.
+    const std::string text = kHead +
+                             "size 0.2\n"
+                             "circle 2 2 0.5 hole   # the hole first\n"
+                             "rect 0 0 4 4\n"
+                             "rect 0.5 0.5 1 1\n"
+                             "loop slot\n p 3 0.5\n p 3.5 0.5\n c 3.5 1\nend\n"
+                             "feature wake\n p 2.6 2\n p 3.5 2\nend\n"
+                             "feature\n p 0.5 3.5\n p 1 3.5\nend\n"
+                             "circle 1 3 0.3 8 port.1\n"
+                             "circle 3 3 0.3\t_x-2\n"
+                             "rect 1.5 0.2 2.5 0.4 Inflow\n";
+    Domain d(std::pmr::new_delete_resource());
+    const Outcome r = read_into(d, text);
+    INFO(r.message);
+    REQUIRE(r.ok);
+    REQUIRE(d.loops.size() == 7);
+    REQUIRE(d.features.size() == 2);
+    const char* loops[] = {"loop_0", "hole", "loop_2", "slot", "port.1", "_x-2", "Inflow"};
+    for (int32_t i = 0; i < 7; ++i) CHECK(name_of_loop(d, i) == loops[i]);
+    CHECK_FALSE(d.loops[0].named);
+    CHECK(d.loops[1].named);
+    CHECK(std::string(d.loops[2].name) == "loop_2");  // validation stores the default names
+    CHECK(d.loops[0].points.size() == 4);       // the outer rectangle
+    CHECK(d.loops[4].points.size() == 8);       // the circle's count before its name
+    CHECK(name_of_feature(d, 0) == "wake");
+    CHECK(name_of_feature(d, 1) == "feature_1");
+    CHECK(crossblock::has_part_names(d));
+    check_round_trip(text);
+
+    // Written out, the names are on their statements, the unnamed parts bare.
+    std::pmr::string out(std::pmr::new_delete_resource());
+    crossblock::write_cbg(d, out);
+    const std::string written(out);
+    CHECK(written.find("loop hole\n") != std::string::npos);
+    CHECK(written.find("loop _x-2\n") != std::string::npos);
+    CHECK(written.find("feature wake\n") != std::string::npos);
+    CHECK(written.find("\nfeature\n") != std::string::npos);
+    CHECK(written.find("\nloop\n") != std::string::npos);
+    CHECK(written.find("loop_") == std::string::npos);  // never a default name as if given
+}
+
+TEST_CASE("names: what a name may be") {
+    for (const char* good : {"wall", "_", "a.b-c_9", "Inflow", "nano", "info", "loop_", "loop_x1", "feature_a", "loop-1",
+                             "Loop_1", "e5", "x1e10"})
+        CHECK_MESSAGE(crossblock::name_problem(good) == nullptr, good);
+    for (const char* bad : {"", "1a", "-a", ".a", "a b", "a#", "a/b", "a\"b", "inf", "INF", "Infinity", "nan", "NaN",
+                            "loop_0", "loop_12", "feature_3", "loop_007"})
+        CHECK_MESSAGE(crossblock::name_problem(bad) != nullptr, bad);
+    CHECK(crossblock::starts_like_a_name("_a"));
+    CHECK_FALSE(crossblock::starts_like_a_name("8"));
+    CHECK_FALSE(crossblock::starts_like_a_name("-8"));
+    CHECK_FALSE(crossblock::starts_like_a_name(".5"));
+    CHECK_FALSE(crossblock::starts_like_a_name("+5"));
+}
+
+TEST_CASE("names: a domain without names has none, and its text is written as before") {
+    Domain d(std::pmr::new_delete_resource());
+    REQUIRE(read_into(d, kHead + "rect 0 0 4 4\ncircle 2 2 1 12\nfeature\n p 0 2\n p 1 2\nend\n").ok);
+    CHECK_FALSE(crossblock::has_part_names(d));
+    CHECK(name_of_loop(d, 1) == "loop_1");
+    CHECK(std::string(d.loops[1].name) == "loop_1");
+    CHECK(std::string(d.features[0].name) == "feature_0");
+    CHECK(name_of_feature(d, 0) == "feature_0");
+    std::pmr::string out(std::pmr::new_delete_resource());
+    crossblock::write_cbg(d, out);
+    CHECK(std::string(out).find("\nloop\n") != std::string::npos);
+    CHECK(std::string(out).find("\nfeature\n") != std::string::npos);
+}
+
+TEST_CASE("round trip: 60 random domains with every loop and feature named") {
+    int named_features = 0;
+    for (uint64_t seed = 1; seed <= 60; ++seed) {
+        CAPTURE(seed);
+        cbtest::Rng rng(seed * 104729);
+        const cbtest::DomainSpec spec = cbtest::random_domain(rng);
+        cbtest::RenderOptions o;
+        o.outer_position = rng.between(0, int32_t(spec.holes.size()));
+        o.features_first = rng.chance(0.5);
+        const std::string text = cbtest::with_part_names(cbtest::render_cbg(spec, o));
+        Domain d(std::pmr::new_delete_resource());
+        const Outcome r = read_into(d, text);
+        INFO(r.message);
+        REQUIRE(r.ok);
+        // Every part has the name its statement gave: the outer loop's follows it to loops[0].
+        const std::size_t outer_line = text.find("loop wall-" + std::to_string(o.outer_position) + "\n");
+        REQUIRE(outer_line != std::string::npos);
+        CHECK(std::string(d.loops[0].name) == "wall-" + std::to_string(o.outer_position));
+        for (const crossblock::Loop& l : d.loops) CHECK(l.named);
+        for (std::size_t j = 0; j < d.features.size(); ++j) CHECK(std::string(d.features[j].name) == "cut." + std::to_string(j));
+        named_features += int(d.features.size());
+        check_round_trip(text);
+    }
+    CHECK(named_features > 0);
 }

@@ -1,4 +1,4 @@
-// The PLOT3D grid and block connectivity files (design §7, docs/connectivity.md): read back strictly, they give the grids' points, and every grid side's edges once, paired with coinciding points or on the named loop.
+// The PLOT3D grid and block connectivity files (design §7, docs/connectivity.md): read back strictly, they give the grids' points, and every grid side's edges once, paired with coinciding points or on the loop they name, by number and by its name if it has one.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include "domains.hpp"
 #include "io/quad_files.hpp"
 #include "layout_run.hpp"
+#include "named_parts.hpp"
 #include "plot3d_reader.hpp"
 #include "quad/mesh_stage.hpp"
 
@@ -37,7 +38,7 @@ namespace {
 // What the files of one mesh held, summed over many.
 struct Figures {
     int64_t meshes = 0, grids = 0, points = 0, inexact_points = 0, entries = 0, grid_runs = 0, loop_runs = 0,
-            feature_runs = 0, lone_feature_runs = 0, loop_edges = 0, reversed_runs = 0;
+            feature_runs = 0, lone_feature_runs = 0, loop_edges = 0, reversed_runs = 0, named_runs = 0;
     double max_relative_error = 0, max_loop_distance = 0, max_free_loop_distance = 0;  // free: not a fixed vertex
 };
 
@@ -90,7 +91,7 @@ std::string file_problems(const Domain& domain, const Layout& layout, const Quad
     try {
         cbtest::DefaultResourceGuard guard;
         crossblock::write_plot3d(m, plot3d_text);
-        crossblock::write_connectivity(layout, m, connectivity_text);
+        crossblock::write_connectivity(domain, layout, m, connectivity_text);
     } catch (const crossblock::Failure& f) {
         return std::string("a writer failed: ") + f.message();
     } catch (const std::bad_alloc&) {
@@ -170,6 +171,18 @@ std::string file_problems(const Domain& domain, const Layout& layout, const Quad
         }
         for (int32_t t = e.first; t < e.last; ++t) ++covered[4 * std::size_t(e.grid_index - 1) + std::size_t(e.side - 1)][std::size_t(t - 1)];
         const int32_t length = e.last - e.first;
+        // The loop or feature a run names is named after its number exactly when it has a name.
+        const bool names_loop = e.kind == ConnectivityEntry::on_loop;
+        const int32_t part = names_loop ? e.loop : e.feature;
+        if (part >= 0 && std::size_t(part) < (names_loop ? domain.loops.size() : domain.features.size())) {
+            const bool named = names_loop ? domain.loops[std::size_t(part)].named : domain.features[std::size_t(part)].named;
+            const std::string own(named ? (names_loop ? domain.loops[std::size_t(part)].name : domain.features[std::size_t(part)].name)
+                                        : std::pmr::string());
+            if (e.name != own) note(at + "names its part '" + e.name + "', not '" + own + "'");
+            fig.named_runs += !e.name.empty();
+        } else if (!e.name.empty()) {
+            note(at + "a name without a loop or feature");
+        }
         if (e.kind == ConnectivityEntry::to_grid) {
             ++fig.grid_runs;
             fig.feature_runs += e.feature >= 0;
@@ -300,7 +313,7 @@ std::string message(const Figures& f) {
       << " grid-grid (" << f.reversed_runs << " reversed, " << f.feature_runs << " on features), " << f.loop_runs
       << " on loops (" << f.loop_edges << " edges, max distance " << f.max_loop_distance << ", of a vertex not fixed "
       << f.max_free_loop_distance << "), " << f.lone_feature_runs
-      << " on one side of a feature";
+      << " on one side of a feature; " << f.named_runs << " name their part";
     return s.str();
 }
 
@@ -316,7 +329,7 @@ TEST_CASE("plot3d: the unit square is one grid with four boundary runs, written 
     REQUIRE(m.grids.size() == 1);
     const int32_t ni = m.grids[0].ni, nj = m.grids[0].nj;
     std::pmr::string text;
-    crossblock::write_connectivity(*r.layout, m, text);
+    crossblock::write_connectivity(r.domain, *r.layout, m, text);
     const std::string i = std::to_string(ni + 1), j = std::to_string(nj + 1);
     CHECK(std::string(text) == "# crossblock block connectivity 1\n1\n"
                                "1 1 1 " + i + " -> boundary loop 0\n1 2 1 " + j + " -> boundary loop 0\n"
@@ -339,7 +352,7 @@ TEST_CASE("plot3d: an edge of no other grid and on no loop is an internal error,
     std::pmr::string text;
     bool failed = false;
     try {
-        crossblock::write_connectivity(*r.layout, broken, text);
+        crossblock::write_connectivity(r.domain, *r.layout, broken, text);
     } catch (const crossblock::Failure& f) {
         failed = true;
         CHECK(f.status() == crossblock::Status::internal);
@@ -420,4 +433,53 @@ TEST_CASE("plot3d: 120 seeded random domains' files read back to their grids and
     CHECK(fig.meshes == runs - failed);
     CHECK(fig.grid_runs > 0);
     CHECK(fig.loop_runs > 0);
+}
+
+namespace {
+
+// The unnamed domain's connectivity with each loop and feature number followed by the part's
+// name, as docs/connectivity.md says a named domain's reads.
+std::string with_names_after_numbers(const std::string& text, const Domain& named) {
+    std::istringstream in(text);
+    std::string line, out;
+    while (std::getline(in, line)) {
+        std::vector<std::string> t;
+        std::istringstream words(line);
+        for (std::string w; words >> w;) t.push_back(w);
+        if (t.size() == 8 && t[5] == "boundary")
+            line += " " + std::string(t[6] == "loop" ? named.loops[std::stoul(t[7])].name : named.features[std::stoul(t[7])].name);
+        else if (t.size() == 12 && t[10] == "feature")
+            line += " " + std::string(named.features[std::stoul(t[11])].name);
+        out += line + "\n";
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("plot3d: a run on a named loop or feature names it, and the file is otherwise the unnamed one") {
+    std::vector<std::string> texts;
+    for (const cbtest::KnownShape& shape : cbtest::known_shapes(0.2)) texts.push_back(cbtest::render_cbg(shape.spec));
+    cbtest::Rng rng(4242);
+    for (int k = 0; k < 16; ++k) {
+        cbtest::Rng local(rng.next());
+        texts.push_back(cbtest::render_cbg(cbtest::random_pipeline_domain(local)));
+    }
+    Figures fig;
+    int32_t compared = 0;
+    for (const std::string& text : texts) {
+        cbtest::MeshRun plain(text), named(cbtest::with_part_names(text));
+        REQUIRE(plain.error == named.error);
+        if (!plain.quads) continue;
+        std::pmr::string a, b;
+        crossblock::write_connectivity(plain.domain, *plain.layout, *plain.quads, a);
+        crossblock::write_connectivity(named.domain, *named.layout, *named.quads, b);
+        CHECK(std::string(b) == with_names_after_numbers(std::string(a), named.domain));
+        CHECK(file_problems(named.domain, *named.layout, *named.quads, fig) == "");
+        ++compared;
+    }
+    CHECK(compared >= 14);
+    CHECK(fig.named_runs == fig.loop_runs + fig.lone_feature_runs + fig.feature_runs);
+    CHECK(fig.feature_runs > 0);
+    MESSAGE("named domains: " << message(fig));
 }

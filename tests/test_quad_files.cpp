@@ -1,4 +1,4 @@
-// The quad mesh's files (design §7, issue 7): MSH 4.1 and legacy VTK written, read back by strict readers and compared with the mesh; the SVG picture's elements counted.
+// The quad mesh's files (design §7, issues 7 and 16): MSH 4.1, legacy VTK and SU2 written, read back by strict readers and compared with the mesh, names included; the SVG picture's elements counted.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include "io/quad_files.hpp"
 #include "io/svg.hpp"
 #include "layout_run.hpp"
+#include "named_parts.hpp"
 #include "quad/mesh_stage.hpp"
 #include "quad_file_readers.hpp"
 #include "read_domain.hpp"
@@ -27,31 +28,34 @@ using crossblock::Layout;
 using crossblock::QuadMesh;
 using crossblock::Vec2;
 using crossblock::VertexKind;
+using cbtest::Su2Marker;
 
 namespace {
 
 constexpr int32_t kSvgMaxDrawnQuads = 200000;  // quad_svg.cpp: above it only the blocks' outlines are drawn
 
-// The three files of one mesh, written into memory that counts its use, while the default
+// The four files of one mesh, written into memory that counts its use, while the default
 // resource refuses everything: a writer that took scratch memory from anywhere but its
 // string's resource throws.
 struct Files {
     cbtest::CountingResource counting;
-    std::string msh, vtk, svg;
+    std::string msh, vtk, svg, su2;
     std::size_t allocations = 0;
 
     Files(const Domain& d, const Layout& l, const QuadMesh& m) {
-        std::pmr::string msh_out(&counting), vtk_out(&counting), svg_out(&counting);
+        std::pmr::string msh_out(&counting), vtk_out(&counting), svg_out(&counting), su2_out(&counting);
         {
             cbtest::DefaultResourceGuard guard;
             crossblock::write_quadmesh_msh(d, l, m, msh_out);
             crossblock::write_quadmesh_vtk(m, vtk_out);
             crossblock::write_quadmesh_svg(d, l, m, svg_out);
+            crossblock::write_su2(d, l, m, su2_out);
         }
         allocations = counting.calls;
         msh.assign(msh_out.begin(), msh_out.end());
         vtk.assign(vtk_out.begin(), vtk_out.end());
         svg.assign(svg_out.begin(), svg_out.end());
+        su2.assign(su2_out.begin(), su2_out.end());
     }
 };
 
@@ -84,16 +88,8 @@ std::array<int64_t, 4> quad_nodes(const QuadMesh& m, int32_t q, int64_t base) {
     return n;
 }
 
-// "loop_3" with prefix "loop_" gives 3; anything else -1.
-int32_t index_after(const std::string& name, const std::string& prefix) {
-    if (name.compare(0, prefix.size(), prefix) != 0 || name.size() == prefix.size()) return -1;
-    int32_t v = 0;
-    for (std::size_t i = prefix.size(); i < name.size(); ++i) {
-        if (name[i] < '0' || name[i] > '9') return -1;
-        v = 10 * v + (name[i] - '0');
-    }
-    return v;
-}
+using cbtest::feature_group;
+using cbtest::loop_group;
 
 // Lines of one curve, as node-tag pairs.
 using Lines = std::vector<std::pair<int64_t, int64_t>>;
@@ -210,10 +206,18 @@ std::string msh_problems(const Domain& d, const Layout& l, const QuadMesh& m, co
         auto it = f.physical_names.find("block_" + std::to_string(b));
         if (it == f.physical_names.end() || it->second.first != 2) return "MSH: no surface group block_" + std::to_string(b);
     }
-    for (std::size_t i = 0; i < d.loops.size(); ++i)
-        if (f.physical_names.count("loop_" + std::to_string(i)) == 0) return "MSH: no group loop_" + std::to_string(i);
-    for (std::size_t j = 0; j < d.features.size(); ++j)
-        if (f.physical_names.count("feature_" + std::to_string(j)) == 0) return "MSH: no group feature_" + std::to_string(j);
+    // A curve's group is named as its loop or feature: its own name, else loop_<i> / feature_<j>.
+    std::map<std::string, int32_t> loop_named, feature_named;
+    for (std::size_t i = 0; i < d.loops.size(); ++i) {
+        loop_named[loop_group(d, i)] = int32_t(i);
+        auto it = f.physical_names.find(loop_group(d, i));
+        if (it == f.physical_names.end() || it->second.first != 1) return "MSH: no curve group " + loop_group(d, i);
+    }
+    for (std::size_t j = 0; j < d.features.size(); ++j) {
+        feature_named[feature_group(d, j)] = int32_t(j);
+        auto it = f.physical_names.find(feature_group(d, j));
+        if (it == f.physical_names.end() || it->second.first != 1) return "MSH: no curve group " + feature_group(d, j);
+    }
     if (f.physical_names.size() != surfaces + d.loops.size() + d.features.size()) return "MSH: other physical groups";
 
     // The quads: in quad order within each block, the blocks in order; each in its block's group.
@@ -230,9 +234,9 @@ std::string msh_problems(const Domain& d, const Layout& l, const QuadMesh& m, co
             quads.push_back(&e);
             group_quads[group].insert({e.nodes[0], e.nodes[1], e.nodes[2], e.nodes[3]});
         } else if (e.type == 1 && e.entity_dim == 1) {
-            const int32_t loop = index_after(group, "loop_"), feature = index_after(group, "feature_");
-            if (loop >= 0) loop_lines[loop].push_back({e.nodes[0], e.nodes[1]});
-            else if (feature >= 0) feature_lines[feature].push_back({e.nodes[0], e.nodes[1]});
+            const auto loop = loop_named.find(group), feature = feature_named.find(group);
+            if (loop != loop_named.end()) loop_lines[loop->second].push_back({e.nodes[0], e.nodes[1]});
+            else if (feature != feature_named.end()) feature_lines[feature->second].push_back({e.nodes[0], e.nodes[1]});
             else return "MSH: a line in group '" + group + "'";
         } else {
             return "MSH: an element of type " + std::to_string(e.type) + " on an entity of dimension " + std::to_string(e.entity_dim);
@@ -272,11 +276,11 @@ std::string msh_problems(const Domain& d, const Layout& l, const QuadMesh& m, co
         for (auto [a, b] : lines) {
             for (int64_t v : {a, b})
                 if (!merged[std::size_t(v - 1)] && distance_to_polyline(m.vertices[std::size_t(v - 1)], polygon, true) > near)
-                    return "MSH: a line of loop_" + std::to_string(loop) + " leaves it at vertex " + std::to_string(v - 1);
+                    return "MSH: a line of " + loop_group(d, std::size_t(loop)) + " leaves it at vertex " + std::to_string(v - 1);
             if (!loop_edges.insert({a, b}).second) return "MSH: a loop line twice";
         }
         const std::string chain = loop_chain_problems(lines, polygon, m);
-        if (!chain.empty()) return "MSH: loop_" + std::to_string(loop) + ": " + chain;
+        if (!chain.empty()) return "MSH: " + loop_group(d, std::size_t(loop)) + ": " + chain;
     }
     if (loop_lines.size() != d.loops.size()) return "MSH: a loop without lines";
     // Every boundary edge of the quads is a loop line; a loop line that is no quad edge either
@@ -295,11 +299,11 @@ std::string msh_problems(const Domain& d, const Layout& l, const QuadMesh& m, co
             for (int64_t v : {a, b})
                 if (!merged[std::size_t(v - 1)] &&
                     distance_to_polyline(m.vertices[std::size_t(v - 1)], d.features[std::size_t(feature)].points, false) > near)
-                    return "MSH: a line of feature_" + std::to_string(feature) + " leaves it";
+                    return "MSH: a line of " + feature_group(d, std::size_t(feature)) + " leaves it";
             if (!quad_edges.count({a, b}) && !quad_edges.count({b, a})) return "MSH: a feature line that is no quad edge";
         }
         const std::string chain = feature_chain_problems(lines);
-        if (!chain.empty()) return "MSH: feature_" + std::to_string(feature) + ": " + chain;
+        if (!chain.empty()) return "MSH: " + feature_group(d, std::size_t(feature)) + ": " + chain;
     }
     if (feature_lines.size() != d.features.size()) return "MSH: a feature without lines";
     return {};
@@ -340,6 +344,73 @@ std::string vtk_problems(const Domain& d, const QuadMesh& m, const std::string& 
     return {};
 }
 
+// The SU2 file against the mesh: the points are the vertices; the elements the quads, in
+// order, counter-clockwise; a marker per loop, then per feature, tagged with the part's name.
+// A loop marker's lines lie on its loop, and all of them together are the quads' boundary
+// edges, each once, run as its quad runs it (the domain on the left); a line of no quad lies
+// in a collapsed gap between two pieces of loop, and its reverse is then a line too. A feature
+// marker's lines lie on the feature and are quad edges.
+std::string su2_problems(const Domain& d, const QuadMesh& m, const std::string& text) {
+    cbtest::Su2File f;
+    const std::string read = cbtest::read_su2(text, f);
+    if (!read.empty()) return "SU2 does not read: " + read;
+    const double scale = extent(d);
+    if (f.points.size() != m.vertices.size()) return "SU2: another number of points";
+    for (std::size_t v = 0; v < m.vertices.size(); ++v)
+        if (!same_point({f.points[v][0], f.points[v][1], 0}, m.vertices[v], scale)) return "SU2: point " + std::to_string(v) + " is not its vertex";
+    if (f.quads.size() != std::size_t(m.quad_count())) return "SU2: another number of elements";
+    std::set<std::pair<int64_t, int64_t>> quad_edges, boundary_edges;
+    for (int32_t q = 0; q < m.quad_count(); ++q) {
+        const std::array<int64_t, 4> want = quad_nodes(m, q, 0), got = f.quads[std::size_t(q)];
+        if (got != want) return "SU2: element " + std::to_string(q) + " is not its quad";
+        double area2 = 0;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const auto& a = f.points[std::size_t(got[k])];
+            const auto& b = f.points[std::size_t(got[(k + 1) % 4])];
+            area2 += a[0] * b[1] - b[0] * a[1];
+            quad_edges.insert({got[k], got[(k + 1) % 4]});
+        }
+        if (!(area2 > 0)) return "SU2: element " + std::to_string(q) + " is not counter-clockwise";
+    }
+    for (auto [a, b] : quad_edges)
+        if (!quad_edges.count({b, a})) boundary_edges.insert({a, b});
+
+    const std::size_t loops = d.loops.size();
+    if (f.markers.size() != loops + d.features.size()) return "SU2: not a marker per loop and feature";
+    for (std::size_t c = 0; c < f.markers.size(); ++c) {
+        const std::string want = c < loops ? loop_group(d, c) : feature_group(d, c - loops);
+        if (f.markers[c].tag != want) return "SU2: marker " + std::to_string(c) + " is " + f.markers[c].tag + ", not " + want;
+    }
+    CheckStats unused;
+    const std::vector<bool> merged = merged_vertices(m, unused);
+    const double near = 1e-9 * scale;
+    auto on = [&](int64_t v, const crossblock::Vector<Vec2>& polyline, bool closed) {
+        return merged[std::size_t(v)] || distance_to_polyline(m.vertices[std::size_t(v)], polyline, closed) <= near;
+    };
+    std::set<std::pair<int64_t, int64_t>> loop_edges;
+    for (std::size_t c = 0; c < f.markers.size(); ++c) {
+        const Su2Marker& marker = f.markers[c];
+        const bool loop = c < loops;
+        const auto& polyline = loop ? d.loops[c].points : d.features[c - loops].points;
+        if (marker.lines.empty()) return "SU2: marker " + marker.tag + " has no lines";
+        std::set<std::pair<int64_t, int64_t>> own;
+        for (auto [a, b] : marker.lines) {
+            if (!on(a, polyline, loop) || !on(b, polyline, loop)) return "SU2: a line of " + marker.tag + " leaves it";
+            if (!own.insert({std::min(a, b), std::max(a, b)}).second && !loop) return "SU2: a line of " + marker.tag + " twice";
+            if (loop && !loop_edges.insert({a, b}).second) return "SU2: a loop line twice";
+            if (!loop && !quad_edges.count({a, b}) && !quad_edges.count({b, a})) return "SU2: a line of " + marker.tag + " is no quad edge";
+        }
+    }
+    for (auto e : boundary_edges)
+        if (!loop_edges.count(e)) return "SU2: a boundary edge of the quads in no loop marker";
+    for (auto [a, b] : loop_edges) {
+        if (boundary_edges.count({a, b})) continue;
+        if (quad_edges.count({a, b}) || quad_edges.count({b, a}) || !loop_edges.count({b, a}))
+            return "SU2: a loop line between quads, against its quad, or along a collapsed gap one way only";
+    }
+    return {};
+}
+
 std::size_t occurrences(const std::string& text, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
@@ -369,12 +440,13 @@ std::string file_problems(const Domain& d, const Layout& l, const QuadMesh& m, c
     std::string p = msh_problems(d, l, m, files.msh, stats);
     if (p.empty()) p = vtk_problems(d, m, files.vtk);
     if (p.empty()) p = svg_problems(m, files.svg);
+    if (p.empty()) p = su2_problems(d, m, files.su2);
     return p;
 }
 
 }  // namespace
 
-TEST_CASE("quad files: the known shapes' MSH, VTK and SVG read back as their meshes") {
+TEST_CASE("quad files: the known shapes' MSH, VTK, SVG and SU2 read back as their meshes") {
     CheckStats stats;
     for (double h : {0.1, 0.05}) {
         for (const cbtest::KnownShape& k : cbtest::known_shapes(h)) {
@@ -393,7 +465,7 @@ TEST_CASE("quad files: the known shapes' MSH, VTK and SVG read back as their mes
     }
 }
 
-TEST_CASE("quad files: 100 seeded random domains' MSH, VTK and SVG read back as their meshes") {
+TEST_CASE("quad files: 100 seeded random domains' MSH, VTK, SVG and SU2 read back as their meshes") {
     cbtest::Rng rng(20240607);
     int32_t runs = 0, failed = 0, checked = 0, with_features = 0, with_holes = 0;
     int64_t quads = 0, largest = 0;
@@ -561,4 +633,98 @@ TEST_CASE("quad files: the readers and the checks refuse files that are wrong") 
         CHECK(cbtest::svg_tags_balanced("<svg><g/></svg><x/>") != "");
         CHECK(cbtest::svg_tags_balanced("<svg><g/></svg>") == "");
     }
+}
+
+namespace {
+
+// text with `from`, which it holds exactly once, replaced by `to`; "" when it is not once there.
+std::string replaced_once(const std::string& text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) return "";
+    std::string out = text;
+    return out.replace(at, from.size(), to);
+}
+
+// The same domain with and without names (issue 16): the named files read back with the names,
+// and are the unnamed files with each default name replaced by the part's, byte for byte.
+std::string naming_problems(const std::string& text, CheckStats& stats, int32_t& compared) {
+    cbtest::MeshRun plain(text), named(cbtest::with_part_names(text));
+    if (plain.error != named.error) return "names changed the outcome: " + plain.error + " / " + named.error;
+    if (!plain.quads) return {};  // refused either way, by the mesh contract: not the files' business
+    const Domain& d = named.domain;
+    for (const crossblock::Loop& l : d.loops)
+        if (!l.named) return "a loop without its name";
+    const Files a(plain.domain, *plain.layout, *plain.quads), b(d, *named.layout, *named.quads);
+    if (std::string p = file_problems(d, *named.layout, *named.quads, b, stats); !p.empty()) return p;
+    std::string msh = a.msh, su2 = a.su2;
+    for (std::size_t i = 0; i < d.loops.size(); ++i) {
+        msh = replaced_once(msh, "\"loop_" + std::to_string(i) + "\"", "\"" + loop_group(d, i) + "\"");
+        su2 = replaced_once(su2, "MARKER_TAG= loop_" + std::to_string(i) + "\n", "MARKER_TAG= " + loop_group(d, i) + "\n");
+    }
+    for (std::size_t j = 0; j < d.features.size(); ++j) {
+        msh = replaced_once(msh, "\"feature_" + std::to_string(j) + "\"", "\"" + feature_group(d, j) + "\"");
+        su2 = replaced_once(su2, "MARKER_TAG= feature_" + std::to_string(j) + "\n", "MARKER_TAG= " + feature_group(d, j) + "\n");
+    }
+    if (msh != b.msh) return "the named MSH is not the unnamed one with the names";
+    if (su2 != b.su2) return "the named SU2 is not the unnamed one with the names";
+    if (a.vtk != b.vtk || a.svg != b.svg) return "names changed the VTK or SVG file";
+    ++compared;
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("quad files: named loops and features are the MSH groups and SU2 markers, and change nothing else") {
+    CheckStats stats;
+    int32_t compared = 0, with_features = 0;
+    for (const cbtest::KnownShape& k : cbtest::known_shapes(0.1)) {
+        CAPTURE(k.name);
+        CHECK(naming_problems(cbtest::render_cbg(k.spec), stats, compared) == "");
+    }
+    cbtest::Rng rng(20260416);
+    std::string problems;
+    for (int k = 0; k < 24; ++k) {
+        const uint64_t seed = rng.next();
+        cbtest::Rng local(seed);
+        const cbtest::DomainSpec spec = cbtest::random_pipeline_domain(local);
+        with_features += !spec.features.empty();
+        const std::string p = naming_problems(cbtest::render_cbg(spec), stats, compared);
+        if (!p.empty()) problems += "seed " + std::to_string(seed) + ": " + p + "\n";
+    }
+    CHECK(problems == "");
+    CHECK(compared >= 4 + 16);
+    CHECK(with_features > 0);
+    MESSAGE(compared << " meshes compared with and without names, " << with_features << " random domains with features");
+}
+
+TEST_CASE("quad files: the SU2 reader and checks refuse files that are wrong") {
+    SquareGrid grid(3);
+    const Files files(grid.domain, grid.layout, grid.mesh);
+    REQUIRE(su2_problems(grid.domain, grid.mesh, files.su2) == "");
+    // The one block's file, as the format says: the first element and point, the marker.
+    CHECK(files.su2.rfind("NDIME= 2\nNELEM= 9\n9 0 1 5 4 0\n", 0) == 0);
+    CHECK(files.su2.find("\nNPOIN= 16\n0 0 0\n0.3333333333333333 0 1\n") != std::string::npos);
+    CHECK(files.su2.find("\nNMARK= 1\nMARKER_TAG= loop_0\nMARKER_ELEMS= 12\n3 0 1\n") != std::string::npos);
+    cbtest::Su2File su2;
+    auto broken = [&](const std::string& from, const std::string& to) {
+        const std::string text = replaced_once(files.su2, from, to);
+        REQUIRE(!text.empty());
+        return text;
+    };
+    // Not well formed.
+    CHECK(cbtest::read_su2(files.su2.substr(0, files.su2.size() / 2), su2) != "");
+    CHECK(cbtest::read_su2(broken("NDIME= 2", "NDIME= 3"), su2) != "");
+    CHECK(cbtest::read_su2(broken("NELEM= 9", "NELEM= 10"), su2) != "");
+    CHECK(cbtest::read_su2(broken("\n9 0 1 5 4 0\n", "\n9 0 1 5 4 1\n"), su2) != "");   // an index out of place
+    CHECK(cbtest::read_su2(broken("\n9 0 1 5 4 0\n", "\n5 0 1 5 0\n"), su2) != "");     // a triangle
+    CHECK(cbtest::read_su2(broken("\n0 0 0\n", "\n0 0 0 0\n"), su2) != "");
+    CHECK(cbtest::read_su2(broken("MARKER_ELEMS= 12", "MARKER_ELEMS= 13"), su2) != "");
+    CHECK(cbtest::read_su2(broken("\n3 0 1\n", "\n3 0 16\n"), su2) != "");               // a point NPOIN has not
+    CHECK(cbtest::read_su2(files.su2 + "junk\n", su2) != "");
+    // Reads, but is not the mesh.
+    CHECK(su2_problems(grid.domain, grid.mesh, broken("\n9 0 1 5 4 0\n", "\n9 0 4 5 1 0\n")) != "");  // clockwise
+    CHECK(su2_problems(grid.domain, grid.mesh, broken("\n0.3333333333333333 0 1\n", "\n0.33333333333 0 1\n")) != "");
+    CHECK(su2_problems(grid.domain, grid.mesh, broken("MARKER_TAG= loop_0", "MARKER_TAG= wall")) != "");
+    CHECK(su2_problems(grid.domain, grid.mesh, broken("\n3 0 1\n", "\n3 1 0\n")) != "");  // against its quad
+    CHECK(su2_problems(grid.domain, grid.mesh, broken("MARKER_ELEMS= 12\n3 0 1\n", "MARKER_ELEMS= 11\n")) != "");
 }

@@ -20,16 +20,21 @@ constexpr int kExitOk = 0, kExitUsage = 1, kExitBadInput = 2, kExitStage = 3, kE
 
 const char kUsage[] =
     "usage: crossblock [options] INPUT\n"
-    "  INPUT                 .cbg (crossblock format v1) or .poly (Triangle)\n"
+    "  INPUT                 .cbg (crossblock format v1), .poly (Triangle), or a triangulated\n"
+    "                        surface: .obj .off .ply .stl .msh (to the geometry stage for now)\n"
     "  -o DIR                output folder (default .), files named after INPUT\n"
     "  --size H              target size, overrides the input's\n"
     "  --w1 W  --w2 W        weights of the size gradient and anisotropy terms (Eq. 14)\n"
     "  --smooth N            cross-field smoothing iterations (default 3)\n"
+    "  --weld TOL            a surface's points closer than TOL weld (default 0: equal ones)\n"
+    "  --feature-angle DEG   a surface's edges sharper than DEG are features (default 60, 0: none)\n"
     "  --until STAGE         geometry|triangulate|field|layout|divisions|mesh (default mesh)\n"
     "  --svg --msh --vtk     write a picture, a Gmsh MSH 4.1 and a legacy VTK file of the last\n"
     "                        stage (after mesh: the quad mesh, its blocks as physical groups)\n"
     "  --plot3d              write the structured grids (PLOT3D multiblock, formatted, 2D:\n"
     "                        INPUT.xyz) and their block connectivity (INPUT.conn); needs mesh\n"
+    "  --su2                 write the quad mesh as an SU2 mesh (INPUT.su2), a marker per loop\n"
+    "                        and feature named as in the input; needs mesh\n"
     "  --report FILE         write the JSON report (- for stdout)\n"
     "  --quiet               no progress on stderr\n"
     "  --version  --help\n"
@@ -41,8 +46,9 @@ struct Args {
     const char* input = nullptr;
     std::string out_dir = ".";
     std::string report;
-    bool svg = false, msh = false, vtk = false, plot3d = false, quiet = false;
+    bool svg = false, msh = false, vtk = false, plot3d = false, su2 = false, quiet = false;
     cb_options options{};
+    double weld_tolerance = 0, feature_angle_deg = 60;  // cb_context_set_surface_options
 };
 
 int usage_error(const char* format, const char* what) {
@@ -94,6 +100,16 @@ int parse_args(int argc, char** argv, Args& a) {
                 if (!(v >= 0)) return usage_error("%s must be >= 0", arg.c_str());
                 (arg == "--w1" ? a.options.w1 : a.options.w2) = v;
             }
+        } else if (arg == "--weld" || arg == "--feature-angle") {
+            const char* s = value(arg.c_str());
+            if (!s || !number(s, &v)) return usage_error("%s needs a number", arg.c_str());
+            if (arg == "--weld") {
+                if (!(v >= 0 && v < 1e300)) return usage_error("%s must be >= 0", "--weld");
+                a.weld_tolerance = v;
+            } else {
+                if (!(v >= 0 && v <= 180)) return usage_error("%s must be in [0, 180]", "--feature-angle");
+                a.feature_angle_deg = v;
+            }
         } else if (arg == "--until") {
             const char* s = value("--until");
             if (!s) return usage_error("%s needs a stage", "--until");
@@ -114,6 +130,8 @@ int parse_args(int argc, char** argv, Args& a) {
             a.vtk = true;
         } else if (arg == "--plot3d") {
             a.plot3d = true;
+        } else if (arg == "--su2") {
+            a.su2 = true;
         } else if (arg == "--quiet") {
             a.quiet = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -149,6 +167,34 @@ std::string output_path(const Args& a, const char* ext) {
     std::size_t dot = stem.find_last_of('.');
     if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
     return a.out_dir + "/" + stem + ext;
+}
+
+// True when path is the input file itself (the same file by device and inode where the system
+// tells, else the same name): no output may overwrite the input.
+bool is_input(const Args& a, const std::string& path) {
+#ifdef CB_HAVE_POSIX
+    struct stat in, out;
+    if (stat(a.input, &in) == 0) return stat(path.c_str(), &out) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino;
+#endif
+    return path == a.input;
+}
+
+// Refuses, before anything is read or written, a run whose output would be its input
+// (crossblock wing.msh --msh -o .). Returns -1 when none is, else the exit code.
+int check_outputs(const Args& a) {
+    const struct {
+        bool wanted;
+        const char* ext;
+    } files[] = {{a.svg, ".svg"}, {a.msh, ".msh"}, {a.vtk, ".vtk"}, {a.plot3d, ".xyz"}, {a.plot3d, ".conn"},
+                 {a.su2, ".su2"}};
+    for (const auto& f : files) {
+        std::string path = output_path(a, f.ext);
+        if (f.wanted && is_input(a, path))
+            return usage_error("the output %s is the input: it is never overwritten (give another -o)", path.c_str());
+    }
+    if (!a.report.empty() && a.report != "-" && is_input(a, a.report))
+        return usage_error("the report %s is the input: it is never overwritten", a.report.c_str());
+    return -1;
 }
 
 bool write_file(const std::string& path, const char* data, size_t length) {
@@ -210,6 +256,10 @@ int main(int argc, char** argv) {
         return usage_error("%s", "--msh and --vtk need a stage after geometry");
     if (a.options.until < CB_STAGE_MESH && a.plot3d)
         return usage_error("%s", "--plot3d writes the block-structured mesh: it needs --until mesh");
+    if (a.options.until < CB_STAGE_MESH && a.su2)
+        return usage_error("%s", "--su2 writes the quad mesh: it needs --until mesh");
+    int overwrite = check_outputs(a);
+    if (overwrite >= 0) return overwrite;
     if (!a.quiet && on_terminal()) a.options.progress = show_progress;
 
     cb_context* ctx = nullptr;
@@ -219,7 +269,8 @@ int main(int argc, char** argv) {
     }
     cb_geometry* g = nullptr;
     cb_result* r = nullptr;
-    cb_status s = cb_geometry_load(ctx, a.input, &g);
+    cb_status s = cb_context_set_surface_options(ctx, a.weld_tolerance, a.feature_angle_deg);
+    if (s == CB_OK) s = cb_geometry_load(ctx, a.input, &g);
     if (s == CB_OK) s = cb_decompose(ctx, g, &a.options, &r);
     if (s != CB_OK) {
         const char* message = cb_context_errmsg(ctx);
@@ -256,6 +307,7 @@ int main(int argc, char** argv) {
     export_file(a.vtk, ".vtk", cb_result_vtk);
     export_file(a.plot3d, ".xyz", cb_result_plot3d);
     export_file(a.plot3d, ".conn", cb_result_connectivity);
+    export_file(a.su2, ".su2", cb_result_su2);
     if (!a.report.empty()) {
         ok = cb_result_report(r, &text, &length) == CB_OK && write_file(a.report, text, length) && ok;
         if (ok && !a.quiet && a.report != "-") std::fprintf(stderr, "crossblock: wrote %s\n", a.report.c_str());

@@ -6,13 +6,38 @@
 
 namespace crossblock {
 
+namespace {
+
+// Writes "name:line:column: error: ", "name: byte N: error: " (binary input, when allowed)
+// or "name: error: "; returns its length.
+int write_prefix(char* message, std::size_t size, const char* name, SourceLocation where,
+                 bool byte_offsets) {
+    if (where.line > 0)
+        return std::snprintf(message, size, "%.200s:%d:%d: error: ", name, int(where.line),
+                             int(where.column));
+    if (byte_offsets && where.offset >= 0)
+        return std::snprintf(message, size, "%.200s: byte %lld: error: ", name,
+                             static_cast<long long>(where.offset));
+    return std::snprintf(message, size, "%.200s: error: ", name);
+}
+
+}  // namespace
+
 void fail_input(const Domain& domain, Status status, SourceLocation where, const char* format,
                 ...) {
     const char* name = domain.name.empty() ? "geometry" : domain.name.c_str();
     char message[Failure::kMessageCapacity];
-    int used = where.line > 0 ? std::snprintf(message, sizeof message, "%.200s:%d:%d: error: ", name,
-                                              int(where.line), int(where.column))
-                              : std::snprintf(message, sizeof message, "%.200s: error: ", name);
+    int used = write_prefix(message, sizeof message, name, where, false);
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(message + used, sizeof message - std::size_t(used), format, args);
+    va_end(args);
+    throw Failure(status, where, message);
+}
+
+void fail_named(const char* name, Status status, SourceLocation where, const char* format, ...) {
+    char message[Failure::kMessageCapacity];
+    int used = write_prefix(message, sizeof message, name, where, true);
     va_list args;
     va_start(args, format);
     std::vsnprintf(message + used, sizeof message - std::size_t(used), format, args);

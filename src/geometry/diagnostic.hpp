@@ -14,6 +14,16 @@ namespace crossblock {
 #endif
     ;
 
+// The same for any named input (a surface file): at a line, "name:7:5: error: ..."; at a
+// byte offset only (line 0, offset >= 0: binary input), "name: byte 84: error: ..."; at
+// neither, "name: error: ...".
+[[noreturn]] void fail_named(const char* name, Status status, SourceLocation where,
+                             const char* format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
 // Copies at most max_chars of a token into out, escaping bytes that are not printable ASCII,
 // so a message can quote bad input safely.
 const char* quote_token(const char* token, std::size_t length, char* out, std::size_t out_size);

@@ -13,6 +13,8 @@ namespace crossblock {
 template <class T>
 using Vector = std::pmr::vector<T>;
 
+struct Surface;  // geometry/surface.hpp
+
 // Caller's metric: target sizes h1 >= 0, h2 >= 0 and the direction of h1 (degrees) at (x, y, z).
 // Returns 0 on success; anything else aborts the stage that asked.
 using MetricFn = int32_t (*)(void* user, double x, double y, double z, double* h1, double* h2,
@@ -20,19 +22,23 @@ using MetricFn = int32_t (*)(void* user, double x, double y, double z, double* h
 
 // A closed boundary loop; the last point joins the first.
 struct Loop {
-    explicit Loop(std::pmr::memory_resource* m) : points(m), marked_corner(m), where(m) {}
+    explicit Loop(std::pmr::memory_resource* m) : points(m), marked_corner(m), where(m), name(m) {}
     Vector<Vec2> points;
     Vector<uint8_t> marked_corner;  // 1 where the input said 'c': a corner whatever its angle
     Vector<SourceLocation> where;   // of each point's statement
     SourceLocation start;           // of the 'loop', 'circle' or 'rect' statement
+    std::pmr::string name;          // the input's; else loop_<i> once validated (geometry/part_names.hpp)
+    bool named = false;             // the input gave the name
 };
 
 // An internal alignment constraint (paper §6, Fig. 14): an open polyline inside the domain.
 struct Feature {
-    explicit Feature(std::pmr::memory_resource* m) : points(m), where(m) {}
+    explicit Feature(std::pmr::memory_resource* m) : points(m), where(m), name(m) {}
     Vector<Vec2> points;
     Vector<SourceLocation> where;
     SourceLocation start;
+    std::pmr::string name;  // the input's; else feature_<j> once validated
+    bool named = false;
 };
 
 // A sample of the target metric: sizes h1 along angle_deg and h2 across it.
@@ -68,8 +74,14 @@ struct Domain {
     void* metric_user = nullptr;
     double parse_ms = 0;     // time spent reading the text, for the report
 
+    // A triangulated surface (design §9) instead of loops and features: cleaned when loaded
+    // (geometry/surface.hpp), on the domain's memory; the planar fields stay empty.
+    Surface* surface = nullptr;
+    bool is_surface() const { return surface != nullptr; }
+
     // Set by validate_domain(): loops[0] is the outer loop, counter-clockwise; holes follow,
-    // clockwise, so the domain is always on the left of a loop.
+    // clockwise, so the domain is always on the left of a loop. Each unnamed loop and feature
+    // is given its default name by its place: loop_<i>, feature_<j>.
     bool validated = false;
     Vector<Corner> corners;
     double area = 0;

@@ -35,7 +35,10 @@ Digits digits_of(const Token& t) {
 }  // namespace
 
 LineReader::LineReader(const Domain& domain, const char* text, std::size_t length)
-    : domain_(domain), text_(text), length_(length) {}
+    : domain_(&domain), text_(text), length_(length) {}
+
+LineReader::LineReader(const char* name, const char* text, std::size_t length, Comments comments)
+    : name_(name), comments_(comments), text_(text), length_(length) {}
 
 SourceLocation LineReader::location(std::size_t pos) const {
     SourceLocation where;
@@ -68,7 +71,8 @@ void LineReader::fail_at(Status status, SourceLocation where, const char* format
     va_start(args, format);
     std::vsnprintf(text, sizeof text, format, args);
     va_end(args);
-    fail_input(domain_, status, where, "%s", text);
+    if (domain_) fail_input(*domain_, status, where, "%s", text);
+    fail_named(name_, status, where, "%s", text);
 }
 
 bool LineReader::next_statement() {
@@ -82,7 +86,7 @@ bool LineReader::next_statement() {
         bool in_comment = false;
         while (end < length_ && text_[end] != '\n') {
             unsigned char ch = static_cast<unsigned char>(text_[end]);
-            if (ch == '#') in_comment = true;
+            if (starts_comment(char(ch))) in_comment = true;
             // Control bytes are refused outside comments: they are never part of a valid file
             // and would garble the message that quotes the line.
             if (!in_comment && ((ch < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f)) {
@@ -110,7 +114,7 @@ void LineReader::skip_blanks() {
 
 bool LineReader::at_line_end() {
     skip_blanks();
-    return pos_ >= line_end_ || text_[pos_] == '#';
+    return pos_ >= line_end_ || starts_comment(text_[pos_]);
 }
 
 Token LineReader::next() {
@@ -120,10 +124,30 @@ Token LineReader::next() {
         return token;
     }
     std::size_t start = pos_;
-    while (pos_ < line_end_ && !is_blank(text_[pos_]) && text_[pos_] != '#') ++pos_;
+    while (pos_ < line_end_ && !is_blank(text_[pos_]) && !starts_comment(text_[pos_])) ++pos_;
     token.text = std::string_view(text_ + start, pos_ - start);
     token.where = location(start);
     return token;
+}
+
+Token LineReader::peek() {
+    std::size_t at = pos_;
+    Token token = next();
+    pos_ = at;
+    return token;
+}
+
+std::string_view LineReader::rest_of_line() {
+    skip_blanks();
+    std::size_t end = line_end_;
+    if (end > pos_ && text_[end - 1] == '\r') --end;
+    std::string_view rest(text_ + pos_, end - pos_);
+    pos_ = line_end_;
+    return rest;
+}
+
+std::size_t LineReader::next_line_offset() const {
+    return line_end_ < length_ ? line_end_ + 1 : length_;
 }
 
 double LineReader::number(const char* what) {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <string_view>
 
 #include "core/constants.hpp"
@@ -9,6 +10,7 @@
 #include "geometry/limits.hpp"
 #include "geometry/line_reader.hpp"
 #include "geometry/parse.hpp"
+#include "geometry/part_names.hpp"
 
 namespace crossblock {
 
@@ -24,10 +26,14 @@ struct PendingCircle {
     int64_t points;  // 0: from the target size
 };
 
+// Where each name was given, by name: a name is unique in the file (issue 16).
+using NameTable = std::pmr::map<std::string_view, SourceLocation>;
+
 class CbgReader {
 public:
     CbgReader(Domain& domain, const char* text, std::size_t length)
-        : d_(domain), in_(domain, text, length), circles_(domain.loops.get_allocator().resource()) {}
+        : d_(domain), in_(domain, text, length), circles_(domain.loops.get_allocator().resource()),
+          names_(domain.loops.get_allocator().resource()) {}
 
     void read() {
         read_header();
@@ -95,17 +101,45 @@ private:
                         static_cast<long long>(kMaxInputVertices));
     }
 
+    // The optional NAME that ends a loop, feature, rect or circle statement (issue 16), or empty.
+    // `after` is the statement before it, for the message about a token that is no name at all.
+    std::string_view optional_name(const char* after) {
+        if (in_.at_line_end()) return {};
+        Token t = in_.next();
+        char quoted[256];
+        quote_token(t.text.data(), t.text.size(), quoted, sizeof quoted);
+        if (!starts_like_a_name(t.text))
+            in_.fail_at(Status::parse, t.where, "unexpected '%s' after %s (a name starts with a letter or '_')",
+                        quoted, after);
+        if (const char* why = name_problem(t.text))
+            in_.fail_at(Status::parse, t.where, "'%s' is not a name: %s", quoted, why);
+        auto [first, fresh] = names_.emplace(t.text, t.where);
+        if (!fresh)
+            in_.fail_at(Status::parse, t.where, "the name '%s' is already given at line %d, column %d", quoted,
+                        int(first->second.line), int(first->second.column));
+        return t.text;
+    }
+
+    template <class Part>
+    static void set_name(Part& part, std::string_view name) {
+        part.name = name;
+        part.named = !name.empty();
+    }
+
     void begin(const Token& t, Open what) {
-        in_.expect_line_end(what == Open::loop ? "'loop'" : "'feature'");
+        std::string_view name = optional_name(what == Open::loop ? "'loop'" : "'feature'");
+        in_.expect_line_end(what == Open::loop ? "'loop name'" : "'feature name'");
         open_ = what;
         open_where_ = t.where;
         auto* m = d_.loops.get_allocator().resource();
         if (what == Open::loop) {
             d_.loops.emplace_back(m);
             d_.loops.back().start = t.where;
+            set_name(d_.loops.back(), name);
         } else {
             d_.features.emplace_back(m);
             d_.features.back().start = t.where;
+            set_name(d_.features.back(), name);
         }
     }
 
@@ -152,7 +186,8 @@ private:
         c.centre.x = in_.number("the centre x");
         c.centre.y = in_.number("the centre y");
         c.radius = positive("the radius");
-        if (!in_.at_line_end()) {
+        // A name never starts like a number, so what follows the radius tells which it is.
+        if (!in_.at_line_end() && !starts_like_a_name(in_.peek().text)) {
             // Too few points is a shape error like a loop of 2 vertices; too many is a limit.
             SourceLocation at = in_.here();
             c.points = in_.integer("the number of points", INT64_MIN, kMaxInputVertices);
@@ -160,7 +195,8 @@ private:
                 in_.fail_at(Status::geometry, at, "a circle needs at least 3 points, found %lld",
                             static_cast<long long>(c.points));
         }
-        in_.expect_line_end("'circle x y r [points]'");
+        std::string_view name = optional_name("'circle x y r [points]'");
+        in_.expect_line_end("'circle x y r [points] [name]'");
         // The ends of the extent must stay finite and apart, or the points coincide.
         double lo = c.centre.x - c.radius, hi = c.centre.x + c.radius;
         double bottom = c.centre.y - c.radius, top = c.centre.y + c.radius;
@@ -168,6 +204,7 @@ private:
             in_.fail_at(Status::geometry, t.where, "circle extends beyond the range of a double");
         d_.loops.emplace_back(d_.loops.get_allocator().resource());
         d_.loops.back().start = t.where;
+        set_name(d_.loops.back(), name);
         c.loop = d_.loops.size() - 1;
         circles_.push_back(c);
     }
@@ -175,7 +212,8 @@ private:
     void rect(const Token& t) {
         double x0 = in_.number("x0"), y0 = in_.number("y0");
         double x1 = in_.number("x1"), y1 = in_.number("y1");
-        in_.expect_line_end("'rect x0 y0 x1 y1'");
+        std::string_view name = optional_name("'rect x0 y0 x1 y1'");
+        in_.expect_line_end("'rect x0 y0 x1 y1 [name]'");
         if (x0 == x1 || y0 == y1)
             in_.fail_at(Status::geometry, t.where, "rectangle has zero %s",
                         x0 == x1 ? "width" : "height");
@@ -184,6 +222,7 @@ private:
         d_.loops.emplace_back(d_.loops.get_allocator().resource());
         Loop& loop = d_.loops.back();
         loop.start = t.where;
+        set_name(loop, name);
         const Vec2 corners[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
         for (Vec2 v : corners) {
             count_vertex(t.where);
@@ -274,6 +313,7 @@ private:
     Domain& d_;
     LineReader in_;
     Vector<PendingCircle> circles_;
+    NameTable names_;
     Open open_ = Open::none;
     SourceLocation open_where_;
     SourceLocation weights_where_;

@@ -7,6 +7,7 @@
 #include "core/predicates.hpp"
 #include "geometry/diagnostic.hpp"
 #include "geometry/limits.hpp"
+#include "geometry/part_names.hpp"
 
 namespace crossblock {
 
@@ -120,6 +121,7 @@ public:
         int32_t outer = check_nesting();
         check_features_inside(outer);
         normalise(outer);
+        name_unnamed_parts();
         find_corners();
         d_.target_size = d_.size > 0 ? d_.size : default_size(d_);
         d_.validated = true;
@@ -460,6 +462,20 @@ private:
             area += shoelace(l.points);
         }
         d_.area = area;
+    }
+
+    // The default names follow the validated order, which every output shows (issue 16).
+    void name_unnamed_parts() {
+        for (std::size_t i = 0; i < d_.loops.size(); ++i)
+            if (!d_.loops[i].named) {
+                d_.loops[i].name.clear();
+                append_loop_name(d_, int32_t(i), d_.loops[i].name);
+            }
+        for (std::size_t j = 0; j < d_.features.size(); ++j)
+            if (!d_.features[j].named) {
+                d_.features[j].name.clear();
+                append_feature_name(d_, int32_t(j), d_.features[j].name);
+            }
     }
 
     void find_corners() {

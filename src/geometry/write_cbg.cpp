@@ -15,6 +15,17 @@ void put_point(std::pmr::string& out, const char* keyword, Vec2 p) {
     out += '\n';
 }
 
+// "loop\n", or "loop NAME\n" for a part with a name of its own (not a default one).
+template <class Part>
+void put_opening(std::pmr::string& out, const char* keyword, const Part& part) {
+    out += keyword;
+    if (part.named) {
+        out += ' ';
+        out += part.name;
+    }
+    out += '\n';
+}
+
 }  // namespace
 
 void write_cbg(const Domain& d, std::pmr::string& out) {
@@ -31,13 +42,13 @@ void write_cbg(const Domain& d, std::pmr::string& out) {
     append_number(out, d.w2);
     out += '\n';
     for (const Loop& l : d.loops) {
-        out += "loop\n";
+        put_opening(out, "loop", l);
         for (std::size_t i = 0; i < l.points.size(); ++i)
             put_point(out, l.marked_corner[i] ? "  c" : "  p", l.points[i]);
         out += "end\n";
     }
     for (const Feature& f : d.features) {
-        out += "feature\n";
+        put_opening(out, "feature", f);
         for (Vec2 p : f.points) put_point(out, "  p", p);
         out += "end\n";
     }

@@ -11,6 +11,8 @@
 //   g s i1 i2 -> boundary loop L            on loop L (0 the outer, then the holes)
 //   g s i1 i2 -> boundary feature F         on feature F, with quads on this side only
 //                                           (beside a collapsed block)
+//   and after "loop L" or "feature F" the part's name where it has one of its own (issue 16):
+//   g s i1 i2 -> boundary loop 1 wall
 //
 // Grid g is PLOT3D block g (mesh.grids[g - 1]), of (ni + 1) x (nj + 1) points. Its sides:
 // 1 is j = 1, 2 is i = ni + 1, 3 is j = nj + 1, 4 is i = 1. A point of a side is numbered by
@@ -84,8 +86,9 @@ bool continues(const Target& run, const Target& next) {
 
 class ConnectivityWriter {
 public:
-    ConnectivityWriter(const Layout& layout, const QuadMesh& mesh, std::pmr::memory_resource* r)
-        : layout_(layout), mesh_(mesh), edges_(r), order_(r), partner_(r), side_start_(r), curve_edges_(r) {}
+    ConnectivityWriter(const Domain& domain, const Layout& layout, const QuadMesh& mesh, std::pmr::memory_resource* r)
+        : domain_(domain), layout_(layout), mesh_(mesh), edges_(r), order_(r), partner_(r), side_start_(r),
+          curve_edges_(r) {}
 
     void write(std::pmr::string& out) {
         collect_side_edges();
@@ -214,9 +217,19 @@ private:
         }
     }
 
+    // " F", or " F NAME" for a part with a name of its own: unnamed parts keep the lines they had.
+    void put_part(bool feature, int32_t index, std::pmr::string& out) const {
+        out += ' ';
+        append_integer(out, index);
+        const bool named = feature ? domain_.features[std::size_t(index)].named : domain_.loops[std::size_t(index)].named;
+        if (!named) return;
+        out += ' ';
+        out += feature ? domain_.features[std::size_t(index)].name : domain_.loops[std::size_t(index)].name;
+    }
+
     // The run of edges [p, q) of the side: points p .. q, 1-based on the page.
-    static void write_run(int32_t g, int32_t side, int32_t p, int32_t q, const Target& first, const Target& last,
-                          std::pmr::string& out) {
+    void write_run(int32_t g, int32_t side, int32_t p, int32_t q, const Target& first, const Target& last,
+                   std::pmr::string& out) const {
         for (int32_t v : {g + 1, side + 1, p + 1, q + 1}) {
             append_integer(out, v);
             out += ' ';
@@ -230,22 +243,23 @@ private:
                     append_integer(out, v);
                 }
                 if (first.feature != kNone) {
-                    out += " feature ";
-                    append_integer(out, first.feature);
+                    out += " feature";
+                    put_part(true, first.feature, out);
                 }
                 break;
             case Target::loop:
-                out += "boundary loop ";
-                append_integer(out, first.ref);
+                out += "boundary loop";
+                put_part(false, first.ref, out);
                 break;
             case Target::lone_feature:
-                out += "boundary feature ";
-                append_integer(out, first.ref);
+                out += "boundary feature";
+                put_part(true, first.ref, out);
                 break;
         }
         out += '\n';
     }
 
+    const Domain& domain_;
     const Layout& layout_;
     const QuadMesh& mesh_;
     std::pmr::vector<SideEdge> edges_;      // grid by grid, side by side, along the side
@@ -257,8 +271,8 @@ private:
 
 }  // namespace
 
-void write_connectivity(const Layout& layout, const QuadMesh& mesh, std::pmr::string& out) {
-    ConnectivityWriter(layout, mesh, out.get_allocator().resource()).write(out);
+void write_connectivity(const Domain& domain, const Layout& layout, const QuadMesh& mesh, std::pmr::string& out) {
+    ConnectivityWriter(domain, layout, mesh, out.get_allocator().resource()).write(out);
 }
 
 }  // namespace crossblock

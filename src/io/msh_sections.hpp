@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/domain.hpp"
+#include "geometry/part_names.hpp"
 #include "io/text.hpp"
 
 namespace crossblock {
@@ -32,14 +33,18 @@ MshBox msh_box(const Points& points) {
     return box;
 }
 
-// Curve c + 1 is loop c, or feature c - loops. Its $PhysicalNames line: "1 <c+1> "loop_<c>"".
+// Curve c + 1 is loop c, or feature c - loops. Its $PhysicalNames line: "1 <c+1> "<its name>"",
+// "loop_<c>" for a loop without a name of its own (part_names.hpp).
 inline void write_msh_curve_names(const Domain& d, std::pmr::string& out) {
     const int32_t loops = int32_t(d.loops.size()), curves = loops + int32_t(d.features.size());
     for (int32_t c = 0; c < curves; ++c) {
         out += "1 ";
         append_integer(out, c + 1);
-        out += c < loops ? " \"loop_" : " \"feature_";
-        append_integer(out, c < loops ? c : c - loops);
+        out += " \"";
+        if (c < loops)
+            append_loop_name(d, c, out);
+        else
+            append_feature_name(d, c - loops, out);
         out += "\"\n";
     }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/quad_files.hpp"
+#include "io/curve_edges.hpp"
 #include "io/groups.hpp"
 #include "io/msh_sections.hpp"
 #include "io/text.hpp"
@@ -13,35 +14,19 @@ namespace {
 
 constexpr int kLine = 1, kQuad = 3;  // MSH element types
 
-// The mesh edges along an arc on a loop or feature: consecutive vertices of the arc, those of
-// no length (both ends one vertex, where a side collapsed) left out.
-template <class Visit>
-void arc_edges(const QuadMesh& m, int32_t arc, Visit&& visit) {
-    for (int32_t k = m.arc_vertex_start[std::size_t(arc)]; k + 1 < m.arc_vertex_start[std::size_t(arc) + 1]; ++k) {
-        int32_t a = m.arc_vertices[std::size_t(k)], b = m.arc_vertices[std::size_t(k) + 1];
-        if (a != b) visit(a, b);
-    }
-}
-
 }  // namespace
 
 void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std::pmr::string& out) {
     std::pmr::memory_resource* r = out.get_allocator().resource();
     const int32_t loops = int32_t(d.loops.size()), curves = loops + int32_t(d.features.size());
-    const int32_t blocks = int32_t(l.blocks.size()), arcs = int32_t(l.arcs.size());
+    const int32_t blocks = int32_t(l.blocks.size());
 
     // Curve c + 1 is loop c, or feature c - loops; surface b + 1 is block b (its physical too).
-    auto curve_of = [&](int32_t arc) {
-        const LayoutArc& a = l.arcs[std::size_t(arc)];
-        return a.kind == ArcKind::boundary ? a.ref : a.kind == ArcKind::feature ? loops + a.ref : -1;
-    };
-    const Groups curve_arcs = group_by(arcs, curves, curve_of, r);
+    const Groups curve_arcs = arcs_by_curve(l, loops, curves, r);
     const Groups block_quads = group_by(m.quad_count(), blocks, [&](int32_t q) { return m.quad_block[std::size_t(q)]; }, r);
     auto quads_of = [&](int32_t b) { return block_quads.size(b); };
     Vector<int32_t> curve_lines(std::size_t(curves), 0, r);
-    for (int32_t c = 0; c < curves; ++c)
-        for (int32_t i = curve_arcs.start[std::size_t(c)]; i < curve_arcs.start[std::size_t(c) + 1]; ++i)
-            arc_edges(m, curve_arcs.order[std::size_t(i)], [&](int32_t, int32_t) { ++curve_lines[std::size_t(c)]; });
+    for (int32_t c = 0; c < curves; ++c) curve_edges(m, curve_arcs, c, [&](int32_t, int32_t) { ++curve_lines[std::size_t(c)]; });
     int32_t surfaces = 0;
     for (int32_t b = 0; b < blocks; ++b) surfaces += quads_of(b) > 0;
 
@@ -105,8 +90,7 @@ void write_quadmesh_msh(const Domain& d, const Layout& l, const QuadMesh& m, std
     for (int32_t c = 0; c < curves; ++c) {
         if (curve_lines[std::size_t(c)] == 0) continue;
         append_integer_line(out, {1, c + 1, kLine, curve_lines[std::size_t(c)]});
-        for (int32_t i = curve_arcs.start[std::size_t(c)]; i < curve_arcs.start[std::size_t(c) + 1]; ++i)
-            arc_edges(m, curve_arcs.order[std::size_t(i)], [&](int32_t a, int32_t b) { append_integer_line(out, {++tag, a + 1, b + 1}); });
+        curve_edges(m, curve_arcs, c, [&](int32_t a, int32_t b) { append_integer_line(out, {++tag, a + 1, b + 1}); });
     }
     for (int32_t b = 0; b < blocks; ++b) {
         if (quads_of(b) == 0) continue;

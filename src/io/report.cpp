@@ -3,12 +3,71 @@
 
 #include "core/constants.hpp"
 #include "core/version.hpp"
+#include "geometry/part_names.hpp"
+#include "geometry/surface.hpp"
 #include "io/json.hpp"
 #include "mesh/quality.hpp"
 
 namespace crossblock {
 
 namespace {
+
+// The names the loops and features go by in every file (issue 16), index by index: a
+// caller maps the solver's boundary names to the parts with them.
+void write_part_names(const Domain& d, JsonWriter& json, std::pmr::memory_resource* scratch) {
+    std::pmr::string name(scratch);
+    json.begin_array("loop_names");
+    for (int32_t i = 0; i < int32_t(d.loops.size()); ++i) {
+        name.clear();
+        append_loop_name(d, i, name);
+        json.string(nullptr, name);
+    }
+    json.end_array();
+    json.begin_array("feature_names");
+    for (int32_t j = 0; j < int32_t(d.features.size()); ++j) {
+        name.clear();
+        append_feature_name(d, j, name);
+        json.string(nullptr, name);
+    }
+    json.end_array();
+}
+
+// The geometry object's counts for a triangulated surface: its loops (every one a "hole" but
+// the first), features and corners.
+void write_surface_counts(const Surface& s, JsonWriter& json) {
+    const int64_t loops = int64_t(s.loops.size());
+    json.integer("loops", loops);
+    json.integer("holes", loops > 0 ? loops - 1 : 0);
+    json.integer("features", int64_t(s.features.size()));
+    json.integer("corners", int64_t(s.corners.size()));
+    json.integer("metric_samples", 0);
+}
+
+// The "surface" object (issue 17): the cleaned triangles, their topology and the
+// Gauss-Bonnet check, and how the input was cleaned.
+void write_surface(const Surface& s, JsonWriter& json) {
+    json.begin_object("surface");
+    json.integer("vertices", s.vertex_count());
+    json.integer("triangles", s.triangle_count());
+    json.integer("loops", int64_t(s.loops.size()));
+    json.integer("features", int64_t(s.features.size()));
+    json.integer("corners", int64_t(s.corners.size()));
+    json.integer("chi", s.euler_characteristic);
+    json.integer("components", s.components);
+    json.number("total_gaussian_curvature", s.total_gaussian_curvature);
+    json.integer("input_faces", s.input_faces);
+    json.integer("welded_vertices", s.welded_vertices);
+    json.integer("input_points", s.input_points);
+    json.integer("unreferenced_points", s.unreferenced_points);
+    json.integer("flipped_faces", s.flipped_faces);
+    json.integer("sharp_edges", s.sharp_edges);
+    json.number("total_boundary_turning", s.total_boundary_turning);
+    json.number("gauss_bonnet_error", s.gauss_bonnet_error);
+    json.boolean("gauss_bonnet_ok", s.gauss_bonnet_holds());
+    json.number("weld_tolerance", s.options.weld_tolerance);
+    json.number("feature_angle_deg", s.options.feature_angle_deg);
+    json.end_object();
+}
 
 // Design §7's "field" object, and counts a reader would otherwise have to derive.
 void write_field(const TriMesh& m, const CrossField& f, JsonWriter& json) {
@@ -132,16 +191,22 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
 
     int32_t holes = int32_t(d.loops.size()) - 1;
     json.begin_object("geometry");
-    json.integer("loops", int64_t(d.loops.size()));
-    json.integer("holes", holes);
-    json.integer("features", int64_t(d.features.size()));
-    json.integer("corners", int64_t(d.corners.size()));
-    json.integer("metric_samples", int64_t(d.metric.size()));
+    if (d.is_surface()) {
+        write_surface_counts(*d.surface, json);
+    } else {
+        json.integer("loops", int64_t(d.loops.size()));
+        json.integer("holes", holes);
+        json.integer("features", int64_t(d.features.size()));
+        json.integer("corners", int64_t(d.corners.size()));
+        json.integer("metric_samples", int64_t(d.metric.size()));
+    }
     json.number("area", d.area);
     json.number("target_size", run.target_size);
     json.number("w1", run.w1);
     json.number("w2", run.w2);
+    write_part_names(d, json, out.get_allocator().resource());
     json.end_object();
+    if (d.is_surface()) write_surface(*d.surface, json);
 
     if (run.trimesh) {
         TriMeshQuality q = measure_quality(*run.trimesh);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/part_names.hpp"
 #include "io/mesh_files.hpp"
 #include "io/text.hpp"
 #include "io/vtk_sections.hpp"
@@ -46,6 +47,27 @@ void write_title(const char* what, const Domain& d, std::pmr::string& out) {
     out += what;
     for (std::size_t i = 0; i < d.name.size() && i < 200; ++i)
         out += d.name[i] == '\n' || d.name[i] == '\r' ? ' ' : d.name[i];
+}
+
+// The loops' and features' names as field data: an int array per part, named after it, of
+// two components, its arc_kind and arc_ref, so that a viewer finds a name's arcs.
+void write_part_names(const Domain& d, std::pmr::string& out) {
+    const int32_t loops = int32_t(d.loops.size()), features = int32_t(d.features.size());
+    out += "FIELD FieldData ";
+    append_integer(out, loops + features);
+    out += '\n';
+    for (int32_t i = 0; i < loops + features; ++i) {
+        const bool loop = i < loops;
+        if (loop)
+            append_loop_name(d, i, out);
+        else
+            append_feature_name(d, i - loops, out);
+        out += " 2 1 int\n";
+        append_integer(out, int32_t(loop ? ArcKind::boundary : ArcKind::feature));
+        out += ' ';
+        append_integer(out, loop ? i : i - loops);
+        out += '\n';
+    }
 }
 
 }  // namespace
@@ -138,6 +160,9 @@ void write_layout_vtk(const Domain& d, const Layout& l, const Divisions* divisio
     out += '\n';
     for (int64_t i = 0; i < arcs; ++i) out += "4\n";   // VTK_POLY_LINE
     for (int64_t i = 0; i < nodes; ++i) out += "1\n";  // VTK_VERTEX
+    // Where VTK and meshio both read field data as the dataset's; only for a domain with
+    // names, so that one without keeps the file it always had.
+    if (has_part_names(d)) write_part_names(d, out);
 
     out += "CELL_DATA ";
     append_integer(out, arcs + nodes);

@@ -310,7 +310,7 @@ struct Writer {
 };
 Writer g_writers[] = {{"svg", cb_result_svg, true},       {"msh", cb_result_msh, true},
                       {"vtk", cb_result_vtk, true},       {"plot3d", cb_result_plot3d, true},
-                      {"connectivity", cb_result_connectivity, true}};
+                      {"connectivity", cb_result_connectivity, true}, {"su2", cb_result_su2, true}};
 
 // Everything a caller does with one input after it is in memory; statuses in *ok.
 void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) {
@@ -324,6 +324,13 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     *ok = false;
     if (cb_geometry_parse(ctx, in.text.data(), in.text.size(), in.name.c_str(), CB_FORMAT_AUTO, &g) != CB_OK) {
         *why = cb_context_errmsg(ctx);
+        return;
+    }
+    // A name longer than a short string holds, so that it takes memory: the arena's.
+    const char* name = nullptr;
+    if (cb_geometry_set_loop_name(g, 0, "the_outer_loop_by_a_name_of_some_length") != CB_OK ||
+        cb_geometry_loop_name(g, 0, &name) != CB_OK || std::strcmp(name, "the_outer_loop_by_a_name_of_some_length") != 0) {
+        *why = "names";
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
@@ -422,6 +429,60 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
     *ok = true;
 }
 
+// A triangulated surface (issue 17): read and cleaned by cb_geometry_parse (or given by
+// cb_geometry_from_triangles when in.text is empty: a square of two triangles), run to the
+// geometry stage, reported, and every surface view read.
+void run_surface(cb_context* ctx, const Input& in, bool* ok, std::string* why) {
+    static const double xyz[] = {0, 0, 0, 1, 0, 0, 1, 1, 0.5, 0, 1, 0};
+    static const int32_t square[] = {0, 1, 2, 0, 2, 3};
+    cb_geometry* g = nullptr;
+    cb_result* r = nullptr;
+    cb_options options;
+    const char* text = nullptr;
+    size_t length = 0;
+    *ok = false;
+    cb_status s = cb_context_set_surface_options(ctx, 1e-12, 45);
+    if (s == CB_OK)
+        s = in.text.empty() ? cb_geometry_from_triangles(ctx, xyz, 4, square, 2, &g)
+                            : cb_geometry_parse(ctx, in.text.data(), in.text.size(), in.name.c_str(), CB_FORMAT_AUTO, &g);
+    if (s != CB_OK) {
+        *why = cb_context_errmsg(ctx);
+        return;
+    }
+    if (cb_options_init(&options, sizeof options) != CB_OK) return;
+    options.until = CB_STAGE_GEOMETRY;
+    if (cb_decompose(ctx, g, &options, &r) != CB_OK) {
+        *why = cb_context_errmsg(ctx);
+        return;
+    }
+    if (cb_result_report(r, &text, &length) != CB_OK || std::strstr(text, "\"surface\": {") == nullptr ||
+        std::strstr(text, "\"gauss_bonnet_ok\": true") == nullptr) {
+        *why = "report";
+        return;
+    }
+    int32_t nv = 0, nt = 0, loops = 0, corners = 0, vertex = -1, n = 0, is_surface = 0;
+    const double *points = nullptr, *defects = nullptr;
+    const int32_t *triangles = nullptr, *loop = nullptr, *origin = nullptr;
+    if (cb_geometry_is_surface(g, &is_surface) != CB_OK || !is_surface ||
+        cb_geometry_surface_summary(g, &nv, &nt, nullptr, nullptr, nullptr, nullptr, nullptr) != CB_OK || nv < 3 ||
+        cb_geometry_surface_mesh(g, &points, &triangles, nullptr, nullptr) != CB_OK || points == nullptr ||
+        cb_geometry_counts(g, &loops, nullptr, &corners, nullptr) != CB_OK ||
+        (loops > 0 && (cb_geometry_surface_loop(g, loops - 1, &loop, &n) != CB_OK || n < 3)) ||
+        (corners > 0 && cb_geometry_surface_corner(g, corners - 1, &vertex, nullptr, nullptr, nullptr, nullptr) != CB_OK) ||
+        cb_geometry_surface_curvature(g, &defects) != CB_OK || defects == nullptr ||
+        cb_geometry_surface_origin(g, &origin, nullptr) != CB_OK || origin == nullptr) {
+        *why = std::string("surface views: ") + cb_context_errmsg(ctx);
+        return;
+    }
+    // A view out of range, and a planar view of a surface, set a message without the heap.
+    if (cb_geometry_surface_loop(g, loops, &loop, &n) != CB_ERR_USAGE ||
+        cb_geometry_loop(g, 0, nullptr, nullptr) != CB_ERR_USAGE) {
+        *why = "surface view out of range";
+        return;
+    }
+    *ok = true;
+}
+
 // The text writers being written now are stubs that return CB_ERR_NOT_IMPLEMENTED, through an
 // exception whose object the C++ runtime may take from the heap. Until they land they are
 // left out of the counted runs (and named), so that the rest stays checked; a writer that
@@ -498,6 +559,16 @@ int main(int argc, char** argv) {
         if (ok) inputs.push_back(in);
     }
     inputs.push_back({"hole.poly", kPoly});
+    // Triangulated surfaces, the last one built from arrays (an empty text).
+    std::vector<Input> surfaces;
+    for (const char* name : {"sphere_octant.obj", "hemisphere.off", "cube.obj"}) {
+        Input in;
+        in.name = name;
+        bool ok = read_file(std::string(folder) + "/" + name, &in.text);
+        check(ok, "read the example", std::string(folder) + "/" + name);
+        if (ok) surfaces.push_back(in);
+    }
+    surfaces.push_back({"triangles", ""});
     find_stubs("crossblock 1\nrect 0 0 2 1\n");
 
     // 1. A context over a fixed static buffer, fresh for each input so that its peak is that
@@ -517,6 +588,21 @@ int main(int argc, char** argv) {
         std::printf("zero_alloc: fixed buffer  %-16s %ld global allocations, arena peak %6zu bytes\n",
                     in.name.c_str(), n, peak);
     }
+    for (const Input& in : surfaces) {
+        Region region;
+        cb_context* ctx = nullptr;
+        bool ok = cb_context_create_fixed(g_fixed, sizeof g_fixed, &ctx) == CB_OK;
+        std::string why = ok ? "" : "cb_context_create_fixed failed";
+        if (ok) run_surface(ctx, in, &ok, &why);
+        size_t peak = 0;
+        cb_context_memory(ctx, nullptr, &peak, nullptr, nullptr);
+        cb_context_destroy(ctx);
+        long n = region.close();
+        check(ok, "surface to the geometry stage on a fixed buffer", in.name + ": " + why);
+        check(n == 0, "no global allocation for a surface with a fixed buffer", in.name + ": " + region.detail());
+        std::printf("zero_alloc: fixed buffer  %-16s %ld global allocations, arena peak %6zu bytes\n",
+                    in.name.c_str(), n, peak);
+    }
 
     // 2. A context over the caller's callbacks: every byte comes through them.
     {
@@ -530,6 +616,13 @@ int main(int argc, char** argv) {
             for (const Input& in : inputs) {
                 bool ok = false;
                 run_pipeline(ctx, in, &ok, &why);
+                if (!ok) why = in.name + ": " + why;
+                all_ok = all_ok && ok;
+                cb_context_reset(ctx);
+            }
+            for (const Input& in : surfaces) {
+                bool ok = false;
+                run_surface(ctx, in, &ok, &why);
                 if (!ok) why = in.name + ": " + why;
                 all_ok = all_ok && ok;
                 cb_context_reset(ctx);

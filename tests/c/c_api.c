@@ -53,6 +53,66 @@ static int starts_with(const char* s, const char* prefix) {
     return strncmp(s, prefix, strlen(prefix)) == 0;
 }
 
+/* Names of loops and features: from the text, by calls, read back; a name that is none refused. */
+static void test_names(cb_context* ctx) {
+    static const char named[] = "crossblock 1\nrect 0 0 4 4 farfield\ncircle 2 2 1 24\n";
+    static const double outer[] = {0, 0, 2, 0, 2, 2, 0, 2};
+    cb_geometry* g = NULL;
+    const char* name = NULL;
+    CHECK(cb_geometry_parse(ctx, named, strlen(named), "named.cbg", CB_FORMAT_CBG, &g) == CB_OK);
+    if (g) {
+        CHECK(cb_geometry_loop_name(g, 0, &name) == CB_OK && name != NULL && strcmp(name, "farfield") == 0);
+        CHECK(cb_geometry_loop_name(g, 1, &name) == CB_OK && name != NULL && strcmp(name, "loop_1") == 0);
+        CHECK(cb_geometry_set_loop_name(g, 1, "cylinder") == CB_OK);
+        CHECK(cb_geometry_loop_name(g, 1, &name) == CB_OK && name != NULL && strcmp(name, "cylinder") == 0);
+        CHECK(cb_geometry_set_loop_name(g, 1, "farfield") == CB_ERR_USAGE);
+        CHECK(strstr(cb_context_errmsg(ctx), "already loop 0's") != NULL);
+        CHECK(cb_geometry_set_loop_name(g, 1, "nan") == CB_ERR_USAGE);
+        CHECK(cb_geometry_feature_name(g, 0, &name) == CB_ERR_USAGE); /* it has no feature */
+    }
+    g = NULL;
+    CHECK(cb_geometry_create(ctx, &g) == CB_OK);
+    if (g) {
+        CHECK(cb_geometry_add_loop(g, outer, 4, NULL) == CB_OK);
+        CHECK(cb_geometry_set_loop_name(g, 0, "box") == CB_OK);
+        CHECK(cb_geometry_set_feature_name(g, 0, "cut") == CB_ERR_USAGE);
+        CHECK(cb_geometry_validate(g) == CB_OK);
+        CHECK(cb_geometry_loop_name(g, 0, &name) == CB_OK && name != NULL && strcmp(name, "box") == 0);
+    }
+}
+
+/* A triangulated surface from C arrays: a unit square of two triangles, to the geometry stage. */
+static void test_surface(cb_context* ctx) {
+    static const double xyz[] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    static const int32_t triangles[] = {0, 1, 2, 0, 2, 3};
+    static const int32_t bad[] = {0, 1, 2, 0, 2, 4};
+    cb_geometry* g = NULL;
+    cb_result* r = NULL;
+    cb_options options;
+    const int32_t* loop = NULL;
+    const char* json = NULL;
+    int32_t is_surface = 0, nv = 0, chi = 0, corners = 0, n = 0, n_c = 0;
+    double angle = 0;
+    CHECK(cb_context_set_surface_options(ctx, 0, 60) == CB_OK);
+    CHECK(cb_geometry_from_triangles(ctx, xyz, 4, bad, 2, &g) == CB_ERR_GEOMETRY);
+    CHECK(g == NULL);
+    CHECK(starts_with(cb_context_errmsg(ctx), "geometry: error: triangle 1 uses point 4"));
+    CHECK(cb_geometry_from_triangles(ctx, xyz, 4, triangles, 2, &g) == CB_OK);
+    if (!g) return;
+    CHECK(cb_geometry_is_surface(g, &is_surface) == CB_OK && is_surface == 1);
+    CHECK(cb_geometry_surface_summary(g, &nv, NULL, &chi, NULL, NULL, NULL, NULL) == CB_OK);
+    CHECK(nv == 4 && chi == 1);
+    CHECK(cb_geometry_counts(g, NULL, NULL, &corners, NULL) == CB_OK && corners == 4);
+    CHECK(cb_geometry_surface_corner(g, 0, NULL, NULL, NULL, &angle, &n_c) == CB_OK);
+    CHECK(angle > 89.999 && angle < 90.001 && n_c == 1);
+    CHECK(cb_geometry_surface_loop(g, 0, &loop, &n) == CB_OK && n == 4 && loop[0] == 0);
+    cb_options_init(&options, sizeof options);
+    CHECK(cb_decompose(ctx, g, &options, &r) == CB_ERR_NOT_IMPLEMENTED); /* the mesh stage */
+    options.until = CB_STAGE_GEOMETRY;
+    CHECK(cb_decompose(ctx, g, &options, &r) == CB_OK);
+    CHECK(cb_result_report(r, &json, NULL) == CB_OK && json != NULL && strstr(json, "\"chi\": 1") != NULL);
+}
+
 static void test_parse_and_views(cb_context* ctx) {
     cb_geometry* g = NULL;
     int32_t loops = -1, features = -1, corners = -1, metric = -1;
@@ -969,6 +1029,11 @@ static void check_mesh_files(cb_result* r, const char* name) {
     text = NULL;
     CHECK(cb_result_report(r, &text, &length) == CB_OK);
     CHECK(text != NULL && strstr(text, "\"mesh\": {") != NULL);
+    /* SU2: the dimension, the quads, and a marker per loop and feature by its name. */
+    text = NULL;
+    CHECK(cb_result_su2(r, &text, &length) == CB_OK);
+    CHECK(text != NULL && starts_with(text, "NDIME= 2\nNELEM= ") && strstr(text, "\nMARKER_TAG= loop_0\n") != NULL);
+    CHECK(text != NULL && strlen(text) == length);
 }
 
 static void check_mesh_and_files(const cb_result* r, const char* name) {
@@ -1019,6 +1084,10 @@ static void test_mesh(const char* folder) {
         text = "untouched";
         CHECK(cb_result_connectivity(r, &text, &length) == CB_ERR_USAGE);
         CHECK(text == NULL);
+        text = "untouched";
+        CHECK(cb_result_su2(r, &text, &length) == CB_ERR_USAGE);
+        CHECK(text == NULL);
+        CHECK(strstr(cb_context_errmsg(ctx), "cb_result_su2") != NULL);
         CHECK(cb_result_report(r, &text, NULL) == CB_OK);
         CHECK(text != NULL && strstr(text, "\"mesh\"") == NULL);
     }
@@ -1126,6 +1195,8 @@ int main(int argc, char** argv) {
         test_parse_error(ctx);
         test_built_geometry(ctx);
         test_write_round_trip(ctx);
+        test_names(ctx);
+        test_surface(ctx);
         test_examples(ctx, folder);
         /* The peak counts from the last reset: parse once more and it must show. */
         {

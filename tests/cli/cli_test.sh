@@ -3,51 +3,11 @@
 # Usage: sh tests/cli/cli_test.sh build/crossblock   (from the repository root)
 set -u
 
+NAME=cli
 CLI=${1:-build/crossblock}
 EXAMPLES=examples/geometries
-case $CLI in
-/*) ;;
-*) CLI=$(pwd)/$CLI ;;  # absolute, since some checks run from another folder
-esac
-if [ ! -x "$CLI" ]; then
-    echo "cli: $CLI is not an executable" >&2
-    echo "cli: 0 passed, 1 failed"
-    exit 1
-fi
+. "$(dirname "$0")/harness.sh"
 
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/cli_test.XXXXXX") || exit 1
-trap 'rm -rf "$TMP"' EXIT HUP INT TERM
-
-passed=0
-failed=0
-OUT=$TMP/stdout
-ERR=$TMP/stderr
-
-pass() { passed=$((passed + 1)); }
-fail() {
-    failed=$((failed + 1))
-    echo "cli: FAILED: $*" >&2
-    if [ -s "$ERR" ]; then sed 's/^/    stderr: /' "$ERR" | head -5 >&2; fi
-}
-
-# check WHAT CONDITION...: the condition is a command; pass if it succeeds.
-check() {
-    what=$1
-    shift
-    if "$@"; then pass; else fail "$what"; fi
-}
-
-# run EXPECTED_EXIT WHAT CLI-ARGS...: runs the CLI, stdout and stderr kept in $OUT and $ERR.
-run() {
-    expect=$1
-    what=$2
-    shift 2
-    "$CLI" "$@" >"$OUT" 2>"$ERR"
-    rc=$?
-    if [ "$rc" -eq "$expect" ]; then pass; else fail "$what: exit $rc, expected $expect"; fi
-}
-
-has() { grep -q -- "$2" "$1"; }             # has FILE TEXT: a line of FILE contains TEXT
 lacks() { ! grep -q -- "$2" "$1"; }
 first_bytes_are() { [ "$(dd if="$1" bs=1 count="${#2}" 2>/dev/null)" = "$2" ]; }
 same_text() { [ -n "$1" ] && [ "$1" = "$2" ]; }
@@ -292,7 +252,7 @@ plot3d_refused divisions
 
 for name in square disk lshape square_hole naca0012 feature; do
     dir=$TMP/mesh_$name
-    run 0 "$name mesh" --svg --msh --vtk --plot3d --report "$dir/$name.json" -o "$dir" "$EXAMPLES/$name.cbg"
+    run 0 "$name mesh" --svg --msh --vtk --plot3d --su2 --report "$dir/$name.json" -o "$dir" "$EXAMPLES/$name.cbg"
     check "$name mesh: report is JSON" json_ok "$dir/$name.json"
     check "$name mesh: report status ok" has "$dir/$name.json" '"status": "ok"'
     for key in '"mesh": {"quads": [1-9]' '"vertices": ' '"irregular_vertices": ' '"min_scaled_jacobian": ' \
@@ -311,8 +271,30 @@ for name in square disk lshape square_hole naca0012 feature; do
     check "$name mesh: PLOT3D starts with the grid count ($grids)" same_text "$(head -n 1 "$dir/$name.xyz" | tr -d ' ')" "$grids"
     check "$name mesh: connectivity written" test -s "$dir/$name.conn"
     check "$name mesh: SVG is closed" has "$dir/$name.svg" "</svg>"
+    check "$name mesh: SU2 starts with its dimension" same_text "$(head -n 1 "$dir/$name.su2")" "NDIME= 2"
+    check "$name mesh: SU2 has a quad element per quad ($quads)" has "$dir/$name.su2" "^NELEM= $quads\$"
+    check "$name mesh: SU2 has the outer loop as a marker" has "$dir/$name.su2" "^MARKER_TAG= loop_0\$"
 done
 report_on_stdout mesh '"mesh": {"quads": '
+run 1 "--until layout --su2" --until layout --su2 -o "$TMP/su2_layout" "$EXAMPLES/square.cbg"
+check "--su2 at the layout stage is explained" has "$ERR" "it needs --until mesh"
+check "--su2 refused at the layout stage: nothing written" empty_dir "$TMP/su2_layout"
+
+# --- names (issue 16): the input's names in every file ----------------------------------------
+
+printf 'crossblock 1\nsize 0.25\nrect 0 0 4 2 farfield\ncircle 1.5 1 0.4 cylinder\nfeature wake\n p 1.9 1\n p 3.5 1\nend\n' \
+    >"$TMP/named.cbg"
+run 0 "named mesh" --msh --su2 --plot3d --report "$TMP/named/named.json" -o "$TMP/named" "$TMP/named.cbg"
+check "named: msh groups are the names" has "$TMP/named/named.msh" '^1 1 "farfield"$'
+check "named: msh names the feature" has "$TMP/named/named.msh" '^1 3 "wake"$'
+check "named: msh has no default names" lacks "$TMP/named/named.msh" '"loop_'
+check "named: su2 markers are the names" has "$TMP/named/named.su2" '^MARKER_TAG= cylinder$'
+check "named: su2 names the feature" has "$TMP/named/named.su2" '^MARKER_TAG= wake$'
+check "named: connectivity names the loops" has "$TMP/named/named.conn" ' -> boundary loop 1 cylinder$'
+check "named: report lists the names" has "$TMP/named/named.json" '"loop_names": \["farfield", "cylinder"\], "feature_names": \["wake"\]'
+printf 'crossblock 1\nrect 0 0 1 1 inf\n' >"$TMP/badname.cbg"
+run 2 "a number as a name" "$TMP/badname.cbg"
+check "a number as a name: file:line:col" has "$ERR" "badname.cbg:2:14: error: 'inf' is not a name"
 run 0 "--help names the stages" --help
 check "--help lists mesh as the default" has "$OUT" "divisions|mesh (default mesh)"
 
@@ -332,8 +314,7 @@ run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
 check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GRID"
-run 3 "surface input" --until geometry "$TMP/wing.obj"
+run 3 "surface input past the geometry stage" --until triangulate "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 
-echo "cli: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

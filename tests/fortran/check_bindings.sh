@@ -57,7 +57,7 @@ if [ "${1:-}" = "--selftest" ]; then
     expect_failure "a raw interface not public" 's/public :: cb_options_init$/public :: cb_options/'
     expect_failure "a function new in the header" \
         's|^cb_status cb_result_svg(.*|&\ncb_status cb_result_quads(const cb_result* r,\n    int32_t* n);|' header
-    expect_failure "a constant new in the header" 's|^#define CB_FORMAT_POLY 2.*|&\n#define CB_FORMAT_OBJ 3|' header
+    expect_failure "a constant new in the header" 's|^#define CB_FORMAT_POLY 2.*|&\n#define CB_FORMAT_NEXT 99|' header
     expect_failure "a field new in cb_options" 's|^    void\* progress_user;.*|&\n    int32_t threads;|' header
     echo "fortran_bindings_selftest: $passed passed, $failed failed"
     [ "$failed" -eq 0 ]

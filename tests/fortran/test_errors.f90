@@ -98,8 +98,8 @@ contains
     call check(line == 0 .and. offset == -1, "an I/O error has no text location")
     call cbf_geometry_load(ctx, "geometry.txt", g, ierr)
     call check_status(ierr, CB_ERR_USAGE, "an unknown extension")
-    call cbf_geometry_load(ctx, "surface.obj   ", g, ierr)
-    call check_status(ierr, CB_ERR_NOT_IMPLEMENTED, "a surface mesh (padded name)")
+    call cbf_geometry_load(ctx, "no_such_surface.obj   ", g, ierr)
+    call check_status(ierr, CB_ERR_IO, "a missing surface mesh (padded name)")
     call cbf_geometry_load(ctx, "", g, ierr)
     call check_status(ierr, CB_ERR_USAGE, "an empty path")
   end subroutine test_files

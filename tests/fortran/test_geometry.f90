@@ -1,7 +1,8 @@
 ! The geometry API from Fortran (design §3, §6) through the crossblock module: parse from a
 ! string, from lines and from a file, the views (counts, loops, features, corners, measures)
 ! with 1-based indices and (2, n) coordinates, building by calls, empty and non-contiguous
-! arrays, trailing blanks, and writing back. Run: fortran_geometry examples/geometries
+! arrays, trailing blanks, names of loops and features, and writing back.
+! Run: fortran_geometry examples/geometries
 program test_geometry
   use, intrinsic :: iso_c_binding, only: c_double, c_int64_t, c_loc, c_sizeof
   use crossblock
@@ -28,6 +29,7 @@ program test_geometry
   call test_built_geometry()
   call test_empty_and_bad_arrays()
   call test_write_round_trip()
+  call test_names()
   call test_every_example()
 
   call cbf_context_destroy(ctx)
@@ -314,6 +316,40 @@ contains
       if (size(a, 2) == size(b, 2)) call check(all(a == b), "the same points, bit for bit")
     end do
   end subroutine test_write_round_trip
+
+  ! Names from the text and by calls, 1-based numbers, C's 0-based default names.
+  subroutine test_names()
+    type(cbf_geometry) :: g
+    character(len=:), allocatable :: name, text
+    call cbf_geometry_parse(ctx, "crossblock 1" // nl // "rect 0 0 4 4" // nl // "circle 2 2 1 24 port" // nl // &
+                            "feature" // nl // "p 0.5 2" // nl // "p 0.9 2" // nl // "end" // nl, g, ierr=ierr)
+    call check_status(ierr, CB_OK, "parse a text with a named circle")
+    call check(cbf_geometry_loop_name(g, 1) == "loop_0", "loop 1 unnamed: loop_0")
+    call check(cbf_geometry_loop_name(g, 2) == "port", "loop 2: port")
+    call check(cbf_geometry_feature_name(g, 1) == "feature_0", "feature 1 unnamed: feature_0")
+    call cbf_geometry_set_loop_name(g, 1, "farfield   ", ierr) ! trailing blanks are not the name's
+    call check_status(ierr, CB_OK, "name loop 1")
+    call cbf_geometry_set_feature_name(g, 1, "cut.1", ierr)
+    call check_status(ierr, CB_OK, "name feature 1")
+    name = cbf_geometry_loop_name(g, 1)
+    call check(name == "farfield" .and. len(name) == 8, "loop 1: farfield, no blanks")
+    call check(cbf_geometry_feature_name(g, 1) == "cut.1", "feature 1: cut.1")
+    call cbf_geometry_set_loop_name(g, 2, "farfield", ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a name another loop has")
+    call check(index(cbf_context_errmsg(ctx), "already loop 0's") > 0, "the message names the other loop")
+    call cbf_geometry_set_loop_name(g, 2, "Inf", ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a number is no name")
+    call cbf_geometry_set_loop_name(g, 3, "x", ierr)
+    call check_status(ierr, CB_ERR_USAGE, "loop 3 does not exist")
+    name = cbf_geometry_loop_name(g, 0, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "loop 0 does not exist")
+    call check(name == "", "a failed name is empty")
+    name = cbf_geometry_feature_name(g, 2, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "feature 2 does not exist")
+    text = cbf_geometry_write(g)
+    call check(index(text, "loop farfield" // nl) > 0 .and. index(text, "loop port" // nl) > 0 .and. &
+               index(text, "feature cut.1" // nl) > 0, "written with the names")
+  end subroutine test_names
 
   subroutine test_every_example()
     character(len=20), parameter :: names(6) = [character(len=20) :: "square.cbg", "disk.cbg", &

@@ -839,6 +839,9 @@ contains
     text = cbf_result_connectivity(r, ierr)
     call check_status(ierr, CB_ERR_USAGE, "no connectivity at the divisions stage")
     call check(len(text) == 0, "and an empty text")
+    text = cbf_result_su2(r, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "no SU2 mesh at the divisions stage")
+    call check(len(text) == 0, "and an empty text")
     call check(index(cbf_result_report(r), '"mesh"') == 0, "no mesh in the report before the stage")
     least = 7
     mean = 7
@@ -868,7 +871,7 @@ contains
     type(c_ptr) :: raw_vertices, raw_xy
     integer(c_int32_t), pointer :: raw_points(:)
     logical :: transition
-    character(len=:), allocatable :: text, json
+    character(len=:), allocatable :: text, json, marker
     if (.not. decomposed(heap, name, CB_STAGE_MESH, g, r, name // ": decompose until the mesh")) return
     call check(cbf_result_stage(r) == CB_STAGE_MESH, name // ": the stage completed is mesh")
     call cbf_result_layout_counts(r, blocks=blocks)
@@ -973,6 +976,11 @@ contains
     text = cbf_result_svg(r, ierr)
     call check_status(ierr, CB_OK, name // ": SVG of the quads")
     call check(index(text, "<svg") == 1, name // ": the picture starts with <svg")
+    text = cbf_result_su2(r, ierr)
+    call check_status(ierr, CB_OK, name // ": SU2 of the quads")
+    marker = new_line("a") // "MARKER_TAG= " // cbf_geometry_loop_name(g, 1) // new_line("a")
+    call check(index(text, "NDIME= 2" // new_line("a") // "NELEM= ") == 1 .and. index(text, marker) > 0, &
+               name // ": SU2 with a marker named as loop 1")
     json = cbf_result_report(r)
     call check(index(json, '"mesh": {') > 0 .and. index(json, '"min_scaled_jacobian": ') > 0, &
                name // ": the report has the mesh")
