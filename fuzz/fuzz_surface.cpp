@@ -7,6 +7,10 @@
 //       memory: the outcome must then be (a)'s, unless it is std::bad_alloc;
 //   (c) for the pure text formats (OBJ, OFF, MSH) and an input without '\r', once more with
 //       CRLF line endings: the same outcome at the same lines and columns.
+// A soup read is then cleaned (geometry/surface.hpp), with the same memory: the cleaning either
+// refuses it (status geometry or limit, a one-line message naming the file, a place in the
+// input where it gives one) or makes a surface whose faces' indices are in range, whose loops
+// and features use its vertices and whose angle defects keep Gauss-Bonnet.
 // Checked every time: nothing but a Failure of status parse, geometry or limit (or bad_alloc)
 // leaves a reader; its message is one line of printable ASCII, "t.obj:LINE:COL: error: ..." or
 // "t.stl: byte N: error: ...", and agrees with its location, which lies in the input (line =
@@ -29,6 +33,7 @@
 #include "core/arena.hpp"
 #include "core/failure.hpp"
 #include "geometry/limits.hpp"
+#include "geometry/surface.hpp"
 #include "geometry/triangle_soup.hpp"
 
 namespace {
@@ -76,6 +81,10 @@ struct Outcome {
     std::vector<std::string> line_names;
     int32_t input_faces = 0;
     bool binary = false;
+    // The cleaning of a soup read: refused (its status and message) or the surface's counts.
+    Status cleaning = Status::ok;
+    std::string cleaning_message;
+    int32_t vertices = 0, faces = 0, loops = 0, features = 0, corners = 0, chi = 0;
 };
 
 // The location agrees with the input: a line and column of its text, or a byte in it.
@@ -128,6 +137,32 @@ void check_soup(const TriangleSoup& s, const char* text, std::size_t size) {
     }
 }
 
+void check_surface(const crossblock::Surface& f) {
+    const int32_t nv = f.vertex_count();
+    CHECK(nv > 0 && f.triangle_count() > 0 && f.triangles.size() == 3 * std::size_t(f.triangle_count()));
+    for (int32_t v : f.triangles) CHECK(v >= 0 && v < nv);
+    for (const auto& l : f.loops) {
+        CHECK(l.vertices.size() >= 3);
+        for (int32_t v : l.vertices) CHECK(v >= 0 && v < nv);
+    }
+    for (const auto& l : f.features) {
+        CHECK(l.vertices.size() >= 2);
+        for (int32_t v : l.vertices) CHECK(v >= 0 && v < nv);
+    }
+    for (const auto& c : f.corners) CHECK(c.vertex >= 0 && c.vertex < nv && c.n >= 1);
+    CHECK(f.components == 1);
+    CHECK(f.gauss_bonnet_holds());
+}
+
+// The cleaning's refusal: its status, one printable line naming the file, a place in the input.
+void check_cleaning_failure(const Failure& e, const char* name, const char* text, std::size_t size) {
+    CHECK(e.status() == Status::geometry || e.status() == Status::limit);
+    const std::string m = e.message();
+    CHECK(!m.empty() && m.compare(0, std::strlen(name), name) == 0);
+    for (char ch : m) CHECK(static_cast<unsigned char>(ch) >= 0x20 && static_cast<unsigned char>(ch) < 0x7f);
+    if (e.where().line > 0 || e.where().offset >= 0) check_place(e.where(), text, size, true);
+}
+
 Outcome read(int format, const char* text, std::size_t size, std::pmr::memory_resource* memory) {
     Outcome o;
     try {
@@ -145,6 +180,18 @@ Outcome read(int format, const char* text, std::size_t size, std::pmr::memory_re
         }
         o.input_faces = soup.input_faces;
         o.binary = soup.binary;
+        try {
+            crossblock::Surface surface(memory);
+            crossblock::build_surface(surface, soup, crossblock::SurfaceOptions{}, memory);
+            check_surface(surface);
+            o.vertices = surface.vertex_count(), o.faces = surface.triangle_count();
+            o.loops = int32_t(surface.loops.size()), o.features = int32_t(surface.features.size());
+            o.corners = int32_t(surface.corners.size()), o.chi = surface.euler_characteristic;
+        } catch (const Failure& f) {
+            check_cleaning_failure(f, kNames[format], text, size);
+            o.cleaning = f.status();
+            o.cleaning_message = f.message();
+        }
     } catch (const Failure& f) {
         o.kind = Outcome::failure;
         o.status = f.status();
@@ -174,6 +221,10 @@ void check_same(const Outcome& a, const Outcome& b, bool offsets, const char* wh
     for (std::size_t i = 0; i < a.places.size(); ++i) CHECK(same_place(a.places[i], b.places[i], offsets || a.binary));
     CHECK(a.lines == b.lines && a.line_names == b.line_names);
     CHECK(a.input_faces == b.input_faces && a.binary == b.binary);
+    if (a.cleaning != b.cleaning || a.cleaning_message != b.cleaning_message)
+        broken("%s: cleaning '%s' against '%s'", what, a.cleaning_message.c_str(), b.cleaning_message.c_str());
+    CHECK(a.vertices == b.vertices && a.faces == b.faces && a.loops == b.loops && a.features == b.features &&
+          a.corners == b.corners && a.chi == b.chi);
 }
 
 }  // namespace
