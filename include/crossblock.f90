@@ -259,7 +259,7 @@ module crossblock
             cb_geometry_counts, cb_geometry_loop, cb_geometry_feature, cb_geometry_corner, &
             cb_geometry_measures, cb_geometry_write
   public :: cb_geometry_set_loop_name, cb_geometry_set_feature_name, cb_geometry_loop_name, &
-            cb_geometry_feature_name
+            cb_geometry_feature_name, cb_geometry_add_grade
   public :: cb_context_set_surface_options, cb_geometry_from_triangles, cb_geometry_is_surface, &
             cb_geometry_surface_summary, cb_geometry_surface_mesh, cb_geometry_surface_loop, &
             cb_geometry_surface_feature, cb_geometry_surface_corner, cb_geometry_surface_curvature, &
@@ -406,6 +406,15 @@ module crossblock
       real(c_double), value :: x, y, h1, h2, angle_deg
       integer(c_int32_t) :: status
     end function cb_geometry_add_metric
+    ! name NUL-terminated.
+    function cb_geometry_add_grade(g, name, h, rate) bind(C, name="cb_geometry_add_grade") &
+        result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t
+      type(c_ptr), value :: g
+      character(kind=c_char), intent(in) :: name(*)
+      real(c_double), value :: h, rate
+      integer(c_int32_t) :: status
+    end function cb_geometry_add_grade
     function cb_geometry_set_size(g, size) bind(C, name="cb_geometry_set_size") result(status)
       import :: c_ptr, c_double, c_int32_t
       type(c_ptr), value :: g
@@ -896,7 +905,7 @@ module crossblock
             cbf_geometry_counts, cbf_geometry_loop, cbf_geometry_feature, cbf_geometry_corner, &
             cbf_geometry_measures, cbf_geometry_write
   public :: cbf_geometry_set_loop_name, cbf_geometry_set_feature_name, cbf_geometry_loop_name, &
-            cbf_geometry_feature_name
+            cbf_geometry_feature_name, cbf_geometry_add_grade
   public :: cbf_context_set_surface_options, cbf_geometry_from_triangles, cbf_geometry_is_surface, &
             cbf_geometry_surface_summary, cbf_geometry_surface_mesh, cbf_geometry_surface_loop, &
             cbf_geometry_surface_feature, cbf_geometry_surface_corner, cbf_geometry_surface_curvature, &
@@ -1274,6 +1283,18 @@ contains
     call finish(cb_geometry_add_metric(geom%ptr, x, y, h1, h2, angle_deg), geom%ctx, &
                 "cbf_geometry_add_metric", ierr, geom%ptr)
   end subroutine cbf_geometry_add_metric
+
+  ! Adds a grade: size h on the loop or feature called `name` (its own, or loop_<i> /
+  ! feature_<j> with 0-based i, j once validated), growing as h + (rate - 1) * distance.
+  ! The name is looked up at validation; trailing blanks are not part of it.
+  subroutine cbf_geometry_add_grade(geom, name, h, rate, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    character(len=*), intent(in) :: name
+    real(c_double), intent(in) :: h, rate
+    integer, intent(out), optional :: ierr
+    call finish(cb_geometry_add_grade(geom%ptr, to_c(name), h, rate), geom%ctx, &
+                "cbf_geometry_add_grade", ierr, geom%ptr)
+  end subroutine cbf_geometry_add_grade
 
   ! Sets the global isotropic target size (> 0).
   subroutine cbf_geometry_set_size(geom, size, ierr)

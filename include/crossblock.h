@@ -257,6 +257,20 @@ cb_status cb_geometry_add_feature(cb_geometry* g, const double* xy, int32_t n);
 cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, double h2,
                                  double angle_deg);
 
+/*
+ * Adds a grade (issue 16; format v1 `grade NAME H G`): target size h on the loop or feature
+ * called `name` (its own name, or "loop_<i>" / "feature_<j>" by its index once validated),
+ * growing with the distance d from it as h + (rate - 1) * d. The isotropic size anywhere is
+ * the least of the size and every grade; metric samples or a metric callback are bounded by
+ * it in both directions (h1, h2 <= the grade's size). The name is looked up at validation,
+ * since the default names follow the validated order: a name that is no part's is refused
+ * there (CB_ERR_GEOMETRY naming the grade by its index and name). Renaming a graded part of
+ * a validated geometry renames its grades too. The text is copied.
+ * Errors: CB_ERR_USAGE (NULL geometry or name, h not > 0, rate not >= 1, a value not finite;
+ * a parsed geometry; a triangulated surface), CB_ERR_NOMEM.
+ */
+cb_status cb_geometry_add_grade(cb_geometry* g, const char* name, double h, double rate);
+
 /* Sets the global isotropic target size (> 0; default: bounding-box diagonal / 20). */
 cb_status cb_geometry_set_size(cb_geometry* g, double size);
 

@@ -544,6 +544,21 @@ cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, 
     });
 }
 
+cb_status cb_geometry_add_grade(cb_geometry* g, const char* name, double h, double rate) {
+    if (g && g->domain.is_surface()) return planar_only(g, "cb_geometry_add_grade");
+    if (g && !name) return usage(g->ctx, "cb_geometry_add_grade: name is NULL");
+    if (g && !(h > 0 && std::isfinite(h) && rate >= 1 && std::isfinite(rate)))
+        return usage(g->ctx, "cb_geometry_add_grade: the size h must be > 0 and the rate >= 1, both finite");
+    // The name is looked up at validation: the default names follow the validated order.
+    return build(g, "cb_geometry_add_grade", [&] {
+        Grade grade(&g->ctx->arena);
+        grade.name = name;
+        grade.h = h;
+        grade.rate = rate;
+        g->domain.grades.push_back(std::move(grade));
+    });
+}
+
 cb_status cb_geometry_set_size(cb_geometry* g, double size) {
     if (g && !(size > 0)) return usage(g->ctx, "cb_geometry_set_size: the size must be > 0");
     return build(g, "cb_geometry_set_size", [&] { g->domain.size = size; });
@@ -599,6 +614,10 @@ cb_status set_part_name(cb_geometry* g, bool feature, int32_t index, const char*
         return usage(g->ctx, message);
     }
     return guarded(g->ctx, [&] {
+        // A validated geometry's grades know their parts: they follow the part to its new name.
+        if (d.validated)
+            for (Grade& grade : d.grades)
+                if (grade.feature == feature && grade.part == index) grade.name = text;
         if (feature) {
             d.features[std::size_t(index)].name = text;
             d.features[std::size_t(index)].named = true;

@@ -62,6 +62,15 @@ bool same_bits(Vec2 a, Vec2 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.
 // Everything the reader and the validator produce, compared bit for bit (locations excepted:
 // written text has its own lines).
 void require_same_domain(const Domain& a, const Domain& b) {
+    REQUIRE(a.grades.size() == b.grades.size());
+    for (std::size_t k = 0; k < a.grades.size(); ++k) {
+        CAPTURE(k);
+        CHECK(a.grades[k].name == b.grades[k].name);
+        CHECK(same_bits(a.grades[k].h, b.grades[k].h));
+        CHECK(same_bits(a.grades[k].rate, b.grades[k].rate));
+        CHECK(a.grades[k].feature == b.grades[k].feature);
+        CHECK(a.grades[k].part == b.grades[k].part);
+    }
     REQUIRE(a.loops.size() == b.loops.size());
     for (std::size_t i = 0; i < a.loops.size(); ++i) {
         CAPTURE(i);
@@ -284,6 +293,21 @@ std::vector<BadInput> bad_inputs() {
         {"circle count after its name", kHead + "circle 0 0 1 wall 8\n", P, 2, 19, "unexpected '8' after 'circle x y r [points] [name]'"},
         {"circle with two names", kHead + "circle 0 0 1 8 a b\n", P, 2, 18, "unexpected 'b' after 'circle x y r [points] [name]'"},
         {"rect with two names", kHead + "rect 0 0 1 1 a b\n", P, 2, 16, "unexpected 'b' after 'rect x0 y0 x1 y1 [name]'"},
+        // grades (issue 16): "grade " puts the name at column 7, "grade loop_0 " H at 14, "... 0.1 " G at 18
+        {"grade naming no part", kHead + "rect 0 0 1 1\ngrade wal 0.1 1.2\n", G, 3, 7, "grade 0 names 'wal', which is no loop or feature"},
+        {"grade before the part, misspelt", kHead + "grade wal 0.1 1.2\nrect 0 0 1 1 wall\n", G, 2, 7, "names 'wal'"},
+        {"grade on a default name a named part lacks", kHead + "rect 0 0 1 1 wall\ngrade loop_0 0.1 1.2\n", G, 3, 7, "names 'loop_0'"},
+        {"grade on loop_1 without a hole", kHead + "rect 0 0 1 1\ngrade loop_0 0.1 1.2\ngrade loop_1 0.1 1.2\n", G, 4, 7, "grade 1 names 'loop_1'"},
+        {"grade h 0", kHead + "rect 0 0 1 1\ngrade loop_0 0 1.2\n", G, 3, 14, "the grade's size h must be > 0"},
+        {"grade h negative", kHead + "rect 0 0 1 1\ngrade loop_0 -0.1 1.2\n", G, 3, 14, "the grade's size h must be > 0"},
+        {"grade h inf", kHead + "rect 0 0 1 1\ngrade loop_0 inf 1.2\n", P, 3, 14, "finite"},
+        {"grade rate below 1", kHead + "rect 0 0 1 1\ngrade loop_0 0.1 0.99\n", G, 3, 18, "rate g must be >= 1, found 0.99"},
+        {"grade rate nan", kHead + "rect 0 0 1 1\ngrade loop_0 0.1 nan\n", P, 3, 18, "finite"},
+        {"grade rate missing", kHead + "rect 0 0 1 1\ngrade loop_0 0.1\n", P, 3, 17, "expected the grade's rate g"},
+        {"grade without a name", kHead + "rect 0 0 1 1\ngrade\n", P, 3, 6, "expected the name of a loop or feature after 'grade'"},
+        {"grade on a number", kHead + "rect 0 0 1 1\ngrade 3 0.1 1.2\n", P, 3, 7, "expected the name of a loop or feature, found '3'"},
+        {"grade with a token after it", kHead + "rect 0 0 1 1\ngrade loop_0 0.1 1.2 x\n", P, 3, 22, "unexpected 'x' after 'grade name h g'"},
+        {"grade inside a loop", kHead + "loop\n  p 0 0\n  grade loop_0 1 1\n", P, 4, 3, "'grade' inside the loop"},
     };
     return t;
 }
@@ -796,6 +820,9 @@ TEST_CASE("the default target size is the bounding box diagonal / 20, and the wr
     crossblock::write_cbg(d, out);
     CHECK(out.find("\nsize 0.25\n") != std::pmr::string::npos);
     check_round_trip(kHead + "rect 0 0 3 4\n");
+    // grades (issue 16): before their part, on default names, on a feature, with awkward numbers
+    check_round_trip(read_file("fuzz/corpus/cbg_grade.cbg"));
+    check_round_trip(kHead + "grade loop_1 0.30000000000000004 1\nrect 0 0 3 4\ncircle 1 1 0.5\n");
 }
 
 TEST_CASE("round trip keeps awkward numbers bit for bit") {

@@ -48,6 +48,17 @@ struct MetricSample {
     SourceLocation where;
 };
 
+// A size rule (issue 16): size h on the named loop or feature, growing linearly at `rate`
+// with the distance d from it: h + (rate - 1) * d. Validation finds the part by its name.
+struct Grade {
+    explicit Grade(std::pmr::memory_resource* m) : name(m) {}
+    std::pmr::string name;
+    double h = 0, rate = 1;
+    SourceLocation where;  // of the name's token
+    bool feature = false;  // set by validation: the part the name names
+    int32_t part = -1;
+};
+
 // A boundary vertex where the cross cannot follow one tangent (paper §4.2, Eq. 10).
 struct Corner {
     int32_t loop = 0;
@@ -59,7 +70,7 @@ struct Corner {
 
 struct Domain {
     explicit Domain(std::pmr::memory_resource* m)
-        : name(m), loops(m), features(m), metric(m), corners(m) {}
+        : name(m), loops(m), features(m), metric(m), grades(m), corners(m) {}
 
     std::pmr::string name;   // file name used in messages ("geometry" when built by calls)
     bool from_text = false;  // messages give line:column, else loop and vertex indices
@@ -67,6 +78,7 @@ struct Domain {
     Vector<Loop> loops;
     Vector<Feature> features;
     Vector<MetricSample> metric;
+    Vector<Grade> grades;
     double size = 0;         // 0: not given
     SourceLocation size_where;
     double w1 = 50, w2 = 50; // Eq. 14 weights (paper §6 uses 50 and 50)

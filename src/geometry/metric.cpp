@@ -1,6 +1,7 @@
 // The target metric: callback, interpolated samples, or uniform size (paper §4.1, design §6).
 #include "geometry/metric.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -9,9 +10,46 @@
 namespace crossblock {
 
 Metric::Metric(const Domain& domain, double size_override)
-    : domain_(domain), size_(size_override > 0 ? size_override : domain.target_size) {}
+    : domain_(domain), size_(size_override > 0 ? size_override : domain.target_size),
+      grades_(domain.loops.get_allocator().resource()) {
+    std::pmr::memory_resource* memory = domain.loops.get_allocator().resource();
+    grades_.reserve(domain.grades.size());
+    for (const Grade& g : domain.grades) {
+        if (g.part < 0) continue;  // unresolved: validation refuses it before any metric is built
+        grades_.push_back({g.h, g.rate - 1, SegmentIndex(memory)});
+        SegmentIndex& index = grades_.back().part;
+        if (g.feature) {
+            const Vector<Vec2>& v = domain.features[std::size_t(g.part)].points;
+            for (std::size_t i = 0; i + 1 < v.size(); ++i) index.add(v[i], v[i + 1]);
+        } else {
+            const Vector<Vec2>& v = domain.loops[std::size_t(g.part)].points;
+            for (std::size_t i = 0; i < v.size(); ++i) index.add(v[i], v[(i + 1) % v.size()]);
+        }
+        index.build();
+    }
+}
+
+double Metric::grade_size(Vec2 p) const {
+    double h = HUGE_VAL;
+    for (const GradeField& g : grades_) {
+        // A grade cannot go below its wall size, so a far index need not be asked.
+        if (g.h >= h) continue;
+        h = std::min(h, g.h + g.growth * g.part.distance(p));
+    }
+    return h;
+}
 
 MetricValue Metric::at(Vec2 p) const {
+    MetricValue m = unbounded_at(p);
+    if (grades_.empty()) return m;
+    // An isotropic bound on an anisotropic metric keeps the smaller size in each direction.
+    const double h = grade_size(p);
+    m.h1 = std::min(m.h1, h);
+    m.h2 = std::min(m.h2, h);
+    return m;
+}
+
+MetricValue Metric::unbounded_at(Vec2 p) const {
     MetricValue m;
     if (domain_.metric_fn) {
         double h1 = 0, h2 = 0, angle_deg = 0;

@@ -1,6 +1,7 @@
 // The target metric of a domain (paper §4.1, design §6): sizes h1, h2 and the direction of h1 anywhere.
 #pragma once
 #include "geometry/domain.hpp"
+#include "geometry/segment_index.hpp"
 
 namespace crossblock {
 
@@ -13,6 +14,8 @@ struct MetricValue {
 // interpolated, else uniform and isotropic at the target size. Interpolation is Shepard's
 // inverse-square-distance weighting of log h1, log h2 and of the doubled angle (so that
 // directions a half-turn apart agree); it reproduces every sample at its own point.
+// The domain's grades (issue 16) then bound both sizes: h1, h2 <= H + (G - 1) d, d the exact
+// distance to the graded part, found through an index of its segments built here.
 class Metric {
 public:
     // size_override > 0 replaces the domain's target size (an option of cb_decompose).
@@ -26,12 +29,22 @@ public:
     // length (length / size when uniform): the one measure of targets, arc points and the
     // mesh contract.
     double length(Vec2 p, Vec2 q) const;
-    bool uniform() const { return !domain_.metric_fn && domain_.metric.empty(); }
+    bool uniform() const { return !domain_.metric_fn && domain_.metric.empty() && grades_.empty(); }
     double uniform_size() const { return size_; }
 
+    // The least of every grade at p (+inf without grades).
+    double grade_size(Vec2 p) const;
+
 private:
+    MetricValue unbounded_at(Vec2 p) const;  // callback, samples or uniform: before the grades
+
+    struct GradeField {
+        double h, growth;  // growth = rate - 1
+        SegmentIndex part;
+    };
     const Domain& domain_;
     double size_;
+    std::pmr::vector<GradeField> grades_;
 };
 
 }  // namespace crossblock

@@ -74,7 +74,7 @@ private:
         if (k == "p" || k == "c") return point(t, k == "c");
         if (k == "end") return end(t);
         if (k == "loop" || k == "feature" || k == "circle" || k == "rect" || k == "size" ||
-            k == "weights" || k == "metric" || k == "crossblock") {
+            k == "weights" || k == "metric" || k == "grade" || k == "crossblock") {
             if (open_ != Open::none)
                 in_.fail_at(Status::parse, t.where,
                             "'%.*s' inside the %s started at line %d: close it with 'end' first",
@@ -88,6 +88,7 @@ private:
         if (k == "size") return size(t);
         if (k == "weights") return weights(t);
         if (k == "metric") return metric(t);
+        if (k == "grade") return grade();
         if (k == "crossblock")
             in_.fail_at(Status::parse, t.where, "'crossblock' may only be the first statement");
         char quoted[256];
@@ -268,6 +269,28 @@ private:
         s.angle_deg = in_.number("the angle");
         in_.expect_line_end("'metric x y h1 h2 angle'");
         d_.metric.push_back(s);
+    }
+
+    // `grade NAME H G` (issue 16). The name may be given later in the file, or be a default
+    // name (loop_<i>), so validation looks it up; its token's place is kept for that message.
+    void grade() {
+        Grade g(d_.loops.get_allocator().resource());
+        if (in_.at_line_end())
+            in_.fail_at(Status::parse, in_.here(), "expected the name of a loop or feature after 'grade'");
+        Token name = in_.next();
+        if (!starts_like_a_name(name.text)) {
+            char quoted[256];
+            in_.fail_at(Status::parse, name.where, "expected the name of a loop or feature, found '%s'",
+                        quote_token(name.text.data(), name.text.size(), quoted, sizeof quoted));
+        }
+        g.name = name.text;
+        g.where = name.where;
+        g.h = positive("the grade's size h");
+        SourceLocation at = in_.here();
+        g.rate = in_.number("the grade's rate g");
+        if (!(g.rate >= 1)) in_.fail_at(Status::geometry, at, "the grade's rate g must be >= 1, found %g", g.rate);
+        in_.expect_line_end("'grade name h g'");
+        d_.grades.push_back(std::move(g));
     }
 
     void place_circles() {

@@ -122,6 +122,7 @@ public:
         check_features_inside(outer);
         normalise(outer);
         name_unnamed_parts();
+        resolve_grades();
         find_corners();
         d_.target_size = d_.size > 0 ? d_.size : default_size(d_);
         d_.validated = true;
@@ -476,6 +477,27 @@ private:
                 d_.features[j].name.clear();
                 append_feature_name(d_, int32_t(j), d_.features[j].name);
             }
+    }
+
+    // Each grade names a part by the name every output gives it, its own or loop_<i> /
+    // feature_<j> in the validated order, so it is looked up only now (issue 16).
+    void resolve_grades() {
+        for (std::size_t k = 0; k < d_.grades.size(); ++k) {
+            Grade& g = d_.grades[k];
+            char quoted[256];
+            quote_token(g.name.data(), g.name.size(), quoted, sizeof quoted);
+            if (!(g.h > 0) || !(g.h <= kMaxCoordinate) || !(g.rate >= 1) || !std::isfinite(g.rate))
+                fail_input(d_, Status::geometry, g.where, "grade %d on '%s' needs a size h > 0 and a rate g >= 1, both finite",
+                           int(k), quoted);
+            g.part = -1;
+            for (std::size_t i = 0; i < d_.loops.size() && g.part < 0; ++i)
+                if (d_.loops[i].name == g.name) g.feature = false, g.part = int32_t(i);
+            for (std::size_t j = 0; j < d_.features.size() && g.part < 0; ++j)
+                if (d_.features[j].name == g.name) g.feature = true, g.part = int32_t(j);
+            if (g.part < 0)
+                fail_input(d_, Status::geometry, g.where, "grade %d names '%s', which is no loop or feature", int(k),
+                           quoted);
+        }
     }
 
     void find_corners() {

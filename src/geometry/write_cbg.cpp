@@ -60,6 +60,15 @@ void write_cbg(const Domain& d, std::pmr::string& out) {
         }
         out.back() = '\n';
     }
+    for (const Grade& g : d.grades) {
+        out += "grade ";
+        out += g.name;
+        out += ' ';
+        append_number(out, g.h);
+        out += ' ';
+        append_number(out, g.rate);
+        out += '\n';
+    }
 }
 
 }  // namespace crossblock

@@ -32,6 +32,20 @@ void write_part_names(const Domain& d, JsonWriter& json, std::pmr::memory_resour
     json.end_array();
 }
 
+// The size rules of issue 16, only when there are some, so that other reports keep their bytes.
+void write_grades(const Domain& d, JsonWriter& json) {
+    if (d.grades.empty()) return;
+    json.begin_array("grades");
+    for (const Grade& g : d.grades) {
+        json.begin_object();
+        json.string("name", g.name);
+        json.number("h", g.h);
+        json.number("rate", g.rate);
+        json.end_object();
+    }
+    json.end_array();
+}
+
 // The geometry object's counts for a triangulated surface: its loops (every one a "hole" but
 // the first), features and corners.
 void write_surface_counts(const Surface& s, JsonWriter& json) {
@@ -205,6 +219,7 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     json.number("w1", run.w1);
     json.number("w2", run.w2);
     write_part_names(d, json, out.get_allocator().resource());
+    write_grades(d, json);
     json.end_object();
     if (d.is_surface()) write_surface(*d.surface, json);
 

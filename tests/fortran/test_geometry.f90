@@ -30,6 +30,7 @@ program test_geometry
   call test_empty_and_bad_arrays()
   call test_write_round_trip()
   call test_names()
+  call test_grades()
   call test_every_example()
 
   call cbf_context_destroy(ctx)
@@ -350,6 +351,30 @@ contains
     call check(index(text, "loop farfield" // nl) > 0 .and. index(text, "loop port" // nl) > 0 .and. &
                index(text, "feature cut.1" // nl) > 0, "written with the names")
   end subroutine test_names
+
+  ! A grade by a default name (0-based, as in C), bad values refused at the call, an unknown
+  ! name at validation; written back.
+  subroutine test_grades()
+    type(cbf_geometry) :: g
+    character(len=:), allocatable :: text
+    call cbf_geometry_create(ctx, g)
+    call cbf_geometry_add_loop(g, reshape([0d0, 0d0, 4d0, 0d0, 4d0, 3d0, 0d0, 3d0], [2, 4]), ierr=ierr)
+    call cbf_geometry_add_grade(g, "loop_0", 0.05d0, 0.5d0, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a grade's rate below 1")
+    call cbf_geometry_add_grade(g, "loop_0  ", 0.05d0, 1.25d0, ierr)
+    call check_status(ierr, CB_OK, "a grade on loop_0")
+    call cbf_geometry_validate(g, ierr)
+    call check_status(ierr, CB_OK, "validate with a grade")
+    text = cbf_geometry_write(g)
+    call check(index(text, "grade loop_0 0.05 1.25" // nl) > 0, "the grade written back")
+    call cbf_geometry_create(ctx, g)
+    call cbf_geometry_add_loop(g, reshape([0d0, 0d0, 4d0, 0d0, 4d0, 3d0, 0d0, 3d0], [2, 4]), ierr=ierr)
+    call cbf_geometry_add_grade(g, "wall", 0.05d0, 1.25d0, ierr)
+    call check_status(ierr, CB_OK, "a grade on a name not yet known")
+    call cbf_geometry_validate(g, ierr)
+    call check_status(ierr, CB_ERR_GEOMETRY, "a grade naming no part")
+    call check(index(cbf_context_errmsg(ctx), "names 'wall'") > 0, "the message names the grade")
+  end subroutine test_grades
 
   subroutine test_every_example()
     character(len=20), parameter :: names(6) = [character(len=20) :: "square.cbg", "disk.cbg", &
