@@ -15,9 +15,9 @@
 
 namespace cbtest {
 
-namespace oracle {
-
 using crossblock::Vec2;
+
+namespace oracle {
 
 inline double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
