@@ -520,6 +520,31 @@ void domain_neighbours(const std::vector<P>& pts, bool outer, size_t i, P& prev,
     else prev = b, next = a;
 }
 
+// A feature from p along dir: a random share of the way to the first input segment the ray
+// meets (the segments through p left out), halved until it keeps kMinGap from the input and
+// ends inside the domain. False when it finds no such segment.
+bool ray_into_domain(Bytes& in, const Placed& placed, P p, P dir, std::vector<P>& line) {
+    auto incident = [&](P a, P b) { return (a.x == p.x && a.y == p.y) || (b.x == p.x && b.y == p.y); };
+    double hit = HUGE_VAL;
+    placed.each_segment([&](P a, P b) {
+        if (!incident(a, b)) hit = std::min(hit, ray_hit(p, dir, a, b));
+    });
+    if (!(hit < HUGE_VAL)) return false;
+    double len = hit * (0.15 + 0.7 * in.unit());
+    for (int attempt = 0; attempt < 8; ++attempt, len *= 0.5) {
+        const P q = add(p, mul(len, dir));
+        bool ok = len > 0.01 && placed.in_domain(q) && placed.clearance(q) >= kMinGap;
+        placed.each_segment([&](P a, P b) {
+            if (ok && !incident(a, b) && segments_distance(p, q, a, b) < kMinGap) ok = false;
+        });
+        if (ok) {
+            line = {p, q};
+            return true;
+        }
+    }
+    return false;
+}
+
 bool decode_feature(Bytes& in, Domain& d, Placed& placed, std::vector<Anchor>& used) {
     double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
     for (P p : d.outer.model) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
@@ -575,25 +600,7 @@ bool decode_feature(Bytes& in, Domain& d, Placed& placed, std::vector<Anchor>& u
         const double least = 0.5 * kPi / 180;
         const double angle = std::min(std::max(f * wedge, least), wedge - least);
         if (!(angle > 0 && angle < wedge)) return false;
-        const P dir = rotate(out, angle);
-        double hit = HUGE_VAL;
-        placed.each_segment([&](P a, P b) {
-            if ((a.x == p.x && a.y == p.y) || (b.x == p.x && b.y == p.y)) return;  // the loop's own two segments
-            hit = std::min(hit, ray_hit(p, dir, a, b));
-        });
-        if (!(hit < HUGE_VAL)) return false;
-        double len = hit * (0.15 + 0.7 * in.unit());
-        bool ok = false;
-        for (int attempt = 0; attempt < 8 && !ok; ++attempt, len *= 0.5) {
-            const P q = add(p, mul(len, dir));
-            ok = len > 0.01 && placed.in_domain(q) && placed.clearance(q) >= kMinGap;
-            placed.each_segment([&](P a, P b) {
-                if (!ok || (a.x == p.x && a.y == p.y) || (b.x == p.x && b.y == p.y)) return;
-                if (segments_distance(p, q, a, b) < kMinGap) ok = false;
-            });
-            if (ok) line = {p, q};
-        }
-        if (!ok) return false;
+        if (!ray_into_domain(in, placed, p, rotate(out, angle), line)) return false;  // not along the loop's own two segments
         used.push_back({ring_id, i});
         d.description += " from-vertex";
     } else if (kind == 4) {  // from a point of a feature placed before: features meeting at a vertex
@@ -602,29 +609,13 @@ bool decode_feature(Bytes& in, Domain& d, Placed& placed, std::vector<Anchor>& u
         const P p = other[k];
         if (!placed.in_domain(p)) return false;  // a feature's end on a loop: not here
         const P dir = polar(1, 2 * kPi * in.unit());
-        auto incident = [&](P a, P b) { return (a.x == p.x && a.y == p.y) || (b.x == p.x && b.y == p.y); };
         // At 2 degrees or more from the feature's own segments at p.
         for (size_t j = 0; j < other.size(); ++j) {
             if (!(j + 1 == k || j == k + 1)) continue;
             const P s = unit_of(sub(other[j], p));
             if (std::fabs(std::atan2(cross(dir, s), dot(dir, s))) < 2 * kPi / 180) return false;
         }
-        double hit = HUGE_VAL;
-        placed.each_segment([&](P a, P b) {
-            if (!incident(a, b)) hit = std::min(hit, ray_hit(p, dir, a, b));
-        });
-        if (!(hit < HUGE_VAL)) return false;
-        double len = hit * (0.15 + 0.7 * in.unit());
-        bool ok = false;
-        for (int attempt = 0; attempt < 8 && !ok; ++attempt, len *= 0.5) {
-            const P q = add(p, mul(len, dir));
-            ok = len > 0.01 && placed.in_domain(q) && placed.clearance(q) >= kMinGap;
-            placed.each_segment([&](P a, P b) {
-                if (ok && !incident(a, b) && segments_distance(p, q, a, b) < kMinGap) ok = false;
-            });
-            if (ok) line = {p, q};
-        }
-        if (!ok) return false;
+        if (!ray_into_domain(in, placed, p, dir, line)) return false;
         d.description += " from-feature";
     } else {  // a chord between two loop vertices (of one loop, or bridging two)
         const size_t ea = size_t(in.below(int32_t(exact.size()))), eb = size_t(in.below(int32_t(exact.size())));
