@@ -71,6 +71,15 @@ void require_same_domain(const Domain& a, const Domain& b) {
         CHECK(a.grades[k].feature == b.grades[k].feature);
         CHECK(a.grades[k].part == b.grades[k].part);
     }
+    REQUIRE(a.layers.size() == b.layers.size());
+    for (std::size_t k = 0; k < a.layers.size(); ++k) {
+        CAPTURE(k);
+        CHECK(a.layers[k].name == b.layers[k].name);
+        CHECK(same_bits(a.layers[k].h1, b.layers[k].h1));
+        CHECK(same_bits(a.layers[k].rate, b.layers[k].rate));
+        CHECK(same_bits(a.layers[k].thickness, b.layers[k].thickness));
+        CHECK(a.layers[k].loop == b.layers[k].loop);
+    }
     REQUIRE(a.loops.size() == b.loops.size());
     for (std::size_t i = 0; i < a.loops.size(); ++i) {
         CAPTURE(i);
@@ -822,6 +831,8 @@ TEST_CASE("the default target size is the bounding box diagonal / 20, and the wr
     check_round_trip(kHead + "rect 0 0 3 4\n");
     // grades (issue 16): before their part, on default names, on a feature, with awkward numbers
     check_round_trip(read_file("fuzz/corpus/cbg_grade.cbg"));
+    // layers (issue 16): before their loop, on a default name, with a grade on the same wall
+    check_round_trip(read_file("fuzz/corpus/cbg_layer.cbg"));
     check_round_trip(kHead + "grade loop_1 0.30000000000000004 1\nrect 0 0 3 4\ncircle 1 1 0.5\n");
 }
 

@@ -59,6 +59,16 @@ struct Grade {
     int32_t part = -1;
 };
 
+// A boundary layer (issue 16) on the named loop: across the wall h1 + (rate - 1) * d while
+// d < thickness, along it the isotropic size; validation finds the loop by its name.
+struct Layer {
+    explicit Layer(std::pmr::memory_resource* m) : name(m) {}
+    std::pmr::string name;
+    double h1 = 0, rate = 1, thickness = 0;
+    SourceLocation where;  // of the name's token
+    int32_t loop = -1;     // set by validation
+};
+
 // A boundary vertex where the cross cannot follow one tangent (paper §4.2, Eq. 10).
 struct Corner {
     int32_t loop = 0;
@@ -70,7 +80,7 @@ struct Corner {
 
 struct Domain {
     explicit Domain(std::pmr::memory_resource* m)
-        : name(m), loops(m), features(m), metric(m), grades(m), corners(m) {}
+        : name(m), loops(m), features(m), metric(m), grades(m), layers(m), corners(m) {}
 
     std::pmr::string name;   // file name used in messages ("geometry" when built by calls)
     bool from_text = false;  // messages give line:column, else loop and vertex indices
@@ -79,6 +89,7 @@ struct Domain {
     Vector<Feature> features;
     Vector<MetricSample> metric;
     Vector<Grade> grades;
+    Vector<Layer> layers;
     double size = 0;         // 0: not given
     SourceLocation size_where;
     double w1 = 50, w2 = 50; // Eq. 14 weights (paper §6 uses 50 and 50)

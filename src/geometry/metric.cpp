@@ -6,12 +6,13 @@
 #include <cstdio>
 
 #include "core/constants.hpp"
+#include "geometry/metric_intersection.hpp"
 
 namespace crossblock {
 
 Metric::Metric(const Domain& domain, double size_override)
     : domain_(domain), size_(size_override > 0 ? size_override : domain.target_size),
-      grades_(domain.loops.get_allocator().resource()) {
+      grades_(domain.loops.get_allocator().resource()), layers_(domain.loops.get_allocator().resource()) {
     std::pmr::memory_resource* memory = domain.loops.get_allocator().resource();
     grades_.reserve(domain.grades.size());
     for (const Grade& g : domain.grades) {
@@ -27,6 +28,22 @@ Metric::Metric(const Domain& domain, double size_override)
         }
         index.build();
     }
+    layers_.reserve(domain.layers.size());
+    double growth = 0;
+    for (const GradeField& g : grades_) growth = std::max(growth, g.growth);
+    for (const Layer& l : domain.layers) {
+        if (l.loop < 0) continue;  // unresolved: as a grade
+        // The most the isotropic size can be on the wall, which bounds how far the layer reaches:
+        // the most at its vertices, plus what the grades can grow over half its longest segment.
+        const Vector<Vec2>& v = domain.loops[std::size_t(l.loop)].points;
+        double most = 0, longest = 0;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            most = std::max(most, isotropic_size(v[i]));
+            const Vec2 e = v[(i + 1) % v.size()] - v[i];
+            longest = std::max(longest, std::hypot(e.x, e.y));
+        }
+        layers_.emplace_back(l, domain.loops[std::size_t(l.loop)], std::min(size_, most + growth * 0.5 * longest), memory);
+    }
 }
 
 double Metric::grade_size(Vec2 p) const {
@@ -39,13 +56,26 @@ double Metric::grade_size(Vec2 p) const {
     return h;
 }
 
+double Metric::isotropic_size(Vec2 p) const { return std::min(size_, grade_size(p)); }
+
 MetricValue Metric::at(Vec2 p) const {
     MetricValue m = unbounded_at(p);
-    if (grades_.empty()) return m;
+    if (grades_.empty() && layers_.empty()) return m;
     // An isotropic bound on an anisotropic metric keeps the smaller size in each direction.
     const double h = grade_size(p);
     m.h1 = std::min(m.h1, h);
     m.h2 = std::min(m.h2, h);
+    if (layers_.empty()) return m;
+    const double isotropic = std::min(size_, h);
+    for (std::size_t k = 0; k < layers_.size(); ++k)
+        for_each_layer_size(k, p, isotropic, [&](double across, double angle) {
+            if (m.h1 == m.h2) {
+                // Isotropic so far: the smaller size along and across the wall, exactly.
+                m = MetricValue{std::min(m.h1, isotropic), std::min(m.h1, across), angle};
+            } else {
+                m = intersect(m, MetricValue{isotropic, across, angle});
+            }
+        });
     return m;
 }
 

@@ -74,7 +74,7 @@ private:
         if (k == "p" || k == "c") return point(t, k == "c");
         if (k == "end") return end(t);
         if (k == "loop" || k == "feature" || k == "circle" || k == "rect" || k == "size" ||
-            k == "weights" || k == "metric" || k == "grade" || k == "crossblock") {
+            k == "weights" || k == "metric" || k == "grade" || k == "layer" || k == "crossblock") {
             if (open_ != Open::none)
                 in_.fail_at(Status::parse, t.where,
                             "'%.*s' inside the %s started at line %d: close it with 'end' first",
@@ -89,6 +89,7 @@ private:
         if (k == "weights") return weights(t);
         if (k == "metric") return metric(t);
         if (k == "grade") return grade();
+        if (k == "layer") return layer();
         if (k == "crossblock")
             in_.fail_at(Status::parse, t.where, "'crossblock' may only be the first statement");
         char quoted[256];
@@ -271,18 +272,25 @@ private:
         d_.metric.push_back(s);
     }
 
+    // The NAME a size rule starts with: any token that starts like a name (a default name such
+    // as loop_1 too, and one given later in the file), so validation looks it up.
+    Token rule_name(const char* keyword, const char* parts) {
+        if (in_.at_line_end())
+            in_.fail_at(Status::parse, in_.here(), "expected the name of a %s after '%s'", parts, keyword);
+        Token name = in_.next();
+        if (!starts_like_a_name(name.text)) {
+            char quoted[256];
+            in_.fail_at(Status::parse, name.where, "expected the name of a %s, found '%s'", parts,
+                        quote_token(name.text.data(), name.text.size(), quoted, sizeof quoted));
+        }
+        return name;
+    }
+
     // `grade NAME H G` (issue 16). The name may be given later in the file, or be a default
     // name (loop_<i>), so validation looks it up; its token's place is kept for that message.
     void grade() {
         Grade g(d_.loops.get_allocator().resource());
-        if (in_.at_line_end())
-            in_.fail_at(Status::parse, in_.here(), "expected the name of a loop or feature after 'grade'");
-        Token name = in_.next();
-        if (!starts_like_a_name(name.text)) {
-            char quoted[256];
-            in_.fail_at(Status::parse, name.where, "expected the name of a loop or feature, found '%s'",
-                        quote_token(name.text.data(), name.text.size(), quoted, sizeof quoted));
-        }
+        Token name = rule_name("grade", "loop or feature");
         g.name = name.text;
         g.where = name.where;
         g.h = positive("the grade's size h");
@@ -291,6 +299,21 @@ private:
         if (!(g.rate >= 1)) in_.fail_at(Status::geometry, at, "the grade's rate g must be >= 1, found %g", g.rate);
         in_.expect_line_end("'grade name h g'");
         d_.grades.push_back(std::move(g));
+    }
+
+    // `layer NAME H1 G T` (issue 16): a boundary layer on a loop, looked up at validation as a grade's.
+    void layer() {
+        Layer l(d_.loops.get_allocator().resource());
+        Token name = rule_name("layer", "loop");
+        l.name = name.text;
+        l.where = name.where;
+        l.h1 = positive("the layer's first height h1");
+        SourceLocation at = in_.here();
+        l.rate = in_.number("the layer's rate g");
+        if (!(l.rate >= 1)) in_.fail_at(Status::geometry, at, "the layer's rate g must be >= 1, found %g", l.rate);
+        l.thickness = positive("the layer's thickness t");
+        in_.expect_line_end("'layer name h1 g t'");
+        d_.layers.push_back(std::move(l));
     }
 
     void place_circles() {

@@ -19,11 +19,16 @@ double box_distance2(Vec2 p, double x0, double y0, double x1, double y1) {
 
 }  // namespace
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+double nearest_parameter(Vec2 p, Vec2 a, Vec2 b) {
     const Vec2 ab = b - a, ap = p - a;
     const double l2 = dot(ab, ab);
-    double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    const double t = l2 > 0 ? dot(ap, ab) / l2 : 0;
+    return t < 0 ? 0 : t > 1 ? 1 : t;
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+    const double t = nearest_parameter(p, a, b);
+    const Vec2 ab = b - a;
     return std::hypot(p.x - (a.x + t * ab.x), p.y - (a.y + t * ab.y));
 }
 
@@ -76,8 +81,28 @@ int32_t SegmentIndex::build_node(int32_t first, int32_t count) {
 }
 
 double SegmentIndex::distance(Vec2 p) const {
+    double d = HUGE_VAL;
+    nearest_segment(p, d);
+    return d;
+}
+
+NearestOnSegments SegmentIndex::nearest(Vec2 p) const {
+    NearestOnSegments out;
+    out.segment = nearest_segment(p, out.distance);
+    if (out.segment < 0) return out;
+    const Vec2 a = a_[std::size_t(out.segment)], b = b_[std::size_t(out.segment)];
+    const double t = nearest_parameter(p, a, b);
+    out.tangent = b - a;
+    out.point = {a.x + t * out.tangent.x, a.y + t * out.tangent.y};
+    out.at_end = t == 0 || t == 1;
+    return out;
+}
+
+int32_t SegmentIndex::nearest_segment(Vec2 p, double& distance) const {
     double best = HUGE_VAL, best2 = HUGE_VAL;
-    if (nodes_.empty()) return best;
+    int32_t found = -1;
+    distance = best;
+    if (nodes_.empty()) return found;
     // Depth at most log2(n / kLeafSize) + 1 since halves are split evenly: 64 is plenty.
     int32_t stack[64];
     double stack_d2[64];
@@ -94,7 +119,7 @@ double SegmentIndex::distance(Vec2 p) const {
                 for (int32_t k = node.first; k < node.first + node.count; ++k) {
                     const std::size_t s = std::size_t(order_[std::size_t(k)]);
                     const double d = point_segment_distance(p, a_[s], b_[s]);
-                    if (d < best) best = d, best2 = d * d;
+                    if (d < best) best = d, best2 = d * d, found = int32_t(s);
                 }
                 break;
             }
@@ -112,7 +137,8 @@ double SegmentIndex::distance(Vec2 p) const {
             at = near;
         }
     }
-    return best;
+    distance = best;
+    return found;
 }
 
 }  // namespace crossblock

@@ -123,6 +123,7 @@ public:
         normalise(outer);
         name_unnamed_parts();
         resolve_grades();
+        resolve_layers();
         find_corners();
         d_.target_size = d_.size > 0 ? d_.size : default_size(d_);
         d_.validated = true;
@@ -497,6 +498,30 @@ private:
             if (g.part < 0)
                 fail_input(d_, Status::geometry, g.where, "grade %d names '%s', which is no loop or feature", int(k),
                            quoted);
+        }
+    }
+
+    // A layer names a loop as a grade names a part; a feature's name is refused, since a layer
+    // grows from a wall on one side of it (issue 16).
+    void resolve_layers() {
+        for (std::size_t k = 0; k < d_.layers.size(); ++k) {
+            Layer& l = d_.layers[k];
+            char quoted[256];
+            quote_token(l.name.data(), l.name.size(), quoted, sizeof quoted);
+            if (!(l.h1 > 0) || !(l.h1 <= kMaxCoordinate) || !(l.rate >= 1) || !std::isfinite(l.rate) ||
+                !(l.thickness > 0) || !(l.thickness <= kMaxCoordinate))
+                fail_input(d_, Status::geometry, l.where,
+                           "layer %d on '%s' needs a first height h1 > 0, a rate g >= 1 and a thickness t > 0, all finite",
+                           int(k), quoted);
+            l.loop = -1;
+            for (std::size_t i = 0; i < d_.loops.size() && l.loop < 0; ++i)
+                if (d_.loops[i].name == l.name) l.loop = int32_t(i);
+            if (l.loop >= 0) continue;
+            for (std::size_t j = 0; j < d_.features.size(); ++j)
+                if (d_.features[j].name == l.name)
+                    fail_input(d_, Status::geometry, l.where,
+                               "layer %d names '%s', a feature: a boundary layer grows from a loop", int(k), quoted);
+            fail_input(d_, Status::geometry, l.where, "layer %d names '%s', which is no loop", int(k), quoted);
         }
     }
 

@@ -69,6 +69,15 @@ void write_cbg(const Domain& d, std::pmr::string& out) {
         append_number(out, g.rate);
         out += '\n';
     }
+    for (const Layer& l : d.layers) {
+        out += "layer ";
+        out += l.name;
+        for (double v : {l.h1, l.rate, l.thickness}) {
+            out += ' ';
+            append_number(out, v);
+        }
+        out += '\n';
+    }
 }
 
 }  // namespace crossblock

@@ -31,6 +31,7 @@ program test_geometry
   call test_write_round_trip()
   call test_names()
   call test_grades()
+  call test_layers()
   call test_every_example()
 
   call cbf_context_destroy(ctx)
@@ -375,6 +376,31 @@ contains
     call check_status(ierr, CB_ERR_GEOMETRY, "a grade naming no part")
     call check(index(cbf_context_errmsg(ctx), "names 'wall'") > 0, "the message names the grade")
   end subroutine test_grades
+
+  ! A layer by a default name, bad values refused at the call, a feature's name at validation;
+  ! written back.
+  subroutine test_layers()
+    type(cbf_geometry) :: g
+    character(len=:), allocatable :: text
+    call cbf_geometry_create(ctx, g)
+    call cbf_geometry_add_loop(g, reshape([0d0, 0d0, 4d0, 0d0, 4d0, 3d0, 0d0, 3d0], [2, 4]), ierr=ierr)
+    call cbf_geometry_add_layer(g, "loop_0", 0.01d0, 1.2d0, 0d0, ierr)
+    call check_status(ierr, CB_ERR_USAGE, "a layer's thickness 0")
+    call cbf_geometry_add_layer(g, "loop_0  ", 0.01d0, 1.25d0, 0.1d0, ierr)
+    call check_status(ierr, CB_OK, "a layer on loop_0")
+    call cbf_geometry_validate(g, ierr)
+    call check_status(ierr, CB_OK, "validate with a layer")
+    text = cbf_geometry_write(g)
+    call check(index(text, "layer loop_0 0.01 1.25 0.1" // nl) > 0, "the layer written back")
+    call cbf_geometry_create(ctx, g)
+    call cbf_geometry_add_loop(g, reshape([0d0, 0d0, 4d0, 0d0, 4d0, 3d0, 0d0, 3d0], [2, 4]), ierr=ierr)
+    call cbf_geometry_add_feature(g, reshape([1d0, 1d0, 2d0, 1d0], [2, 2]), ierr=ierr)
+    call cbf_geometry_add_layer(g, "feature_0", 0.01d0, 1.25d0, 0.1d0, ierr)
+    call check_status(ierr, CB_OK, "a layer on a name not yet known")
+    call cbf_geometry_validate(g, ierr)
+    call check_status(ierr, CB_ERR_GEOMETRY, "a layer naming a feature")
+    call check(index(cbf_context_errmsg(ctx), "a boundary layer grows from a loop") > 0, "the message says why")
+  end subroutine test_layers
 
   subroutine test_every_example()
     character(len=20), parameter :: names(6) = [character(len=20) :: "square.cbg", "disk.cbg", &
