@@ -1,4 +1,6 @@
 // Benchmark of the field stage (paper §4.6-4.8): a square with a 4 x 4 grid of circular holes, 100k to 4M triangles; prints propagation and smoothing times, singularities and n log n scaling, asserts nothing.
+// Then the same on a curved surface (issue 18): the sphere octant at comparable sizes, its field
+// time per triangle against the plane's (the issue asks for at most 1.5 x at 1M triangles).
 //
 // Build: make build/bench/field      Run: build/bench/field [triangles ...]   (default 100000 1000000 4000000)
 // The issue's target: fast marching + 3 smoothing iterations at 1M triangles in <= 1 s.
@@ -17,7 +19,10 @@
 #include "geometry/metric.hpp"
 #include "geometry/parse.hpp"
 #include "mesh/triangulate.hpp"
+#include "geometry/surface.hpp"
+#include "mesh/surface_trimesh.hpp"
 #include "../tests/counting_resource.hpp"
+#include "../tests/surface_soups.hpp"
 #include "holes_domain.hpp"
 
 namespace {
@@ -89,6 +94,53 @@ Run run(double h) {
     return r;
 }
 
+// The sphere octant cut n times along each side (n^2 triangles), through the field stage.
+Run run_surface(int n) {
+    Run r;
+    std::pmr::monotonic_buffer_resource memory;
+    try {
+        crossblock::Domain domain(&memory);
+        crossblock::TriangleSoup soup(&memory);
+        cbtest::fill_soup(soup, analytic::sphere_octant(n), {}, "sphere_octant.obj");
+        crossblock::make_surface_domain(domain, soup, crossblock::SurfaceOptions{}, &memory);
+        crossblock::Metric metric(domain);
+        CountingResource counting;
+        auto t0 = std::chrono::steady_clock::now();
+        crossblock::TriMesh mesh = crossblock::surface_trimesh(*domain.surface, &counting);
+        auto t1 = std::chrono::steady_clock::now();
+        r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
+        r.triangles = mesh.triangle_count();
+        r.vertices = mesh.vertex_count();
+        for (int repeat = 0; repeat < kRepeats; ++repeat) {
+            const std::size_t before = counting.live;
+            counting.reset_peak();
+            auto t2 = std::chrono::steady_clock::now();
+            crossblock::CrossField field =
+                crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
+            auto t3 = std::chrono::steady_clock::now();
+            const double field_s = std::chrono::duration<double>(t3 - t2).count();
+            if (repeat == 0 || field_s < r.field_s) r.field_s = field_s;
+            if (repeat == 0 || field.propagate_ms + field.smooth_ms < r.propagate_ms + r.smooth_ms) {
+                r.propagate_ms = field.propagate_ms;
+                r.smooth_ms = field.smooth_ms;
+            }
+            r.field_peak = counting.peak - before;
+            r.smooth_updates = field.smooth_updates;
+            r.iterations = field.smooth_iterations_run;
+            r.singularities = int32_t(field.singularities.size());
+            r.plus = field.singularity_count(1);
+            r.minus = field.singularity_count(-1);
+            r.poincare_hopf = field.poincare_hopf_ok;
+        }
+        r.ok = true;
+    } catch (const crossblock::Failure& f) {
+        r.error = f.message();
+    } catch (const std::bad_alloc&) {
+        r.error = "out of memory";
+    }
+    return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +168,7 @@ int main(int argc, char** argv) {
                 "prop_ms", "smooth_ms", "field_ms", "sum_ms", "updates", "iter", "sing", "k=+1", "k=-1", "PH",
                 "B/tri", "ms/NlogN x", "prop x");
     double base_per = 0, base_prop = 0;
+    double planar_us[16] = {};  // field time per triangle, microseconds, per target
     for (int i = 0; i < n_targets; ++i) {
         const double h = std::sqrt(ratio * area / (kEquilateral * targets[i]));
         Run r = run(h);
@@ -127,6 +180,7 @@ int main(int argc, char** argv) {
         const double per = r.field_s / (n * std::log2(n));
         const double prop_per = r.propagate_ms / (n * std::log2(n));
         if (base_per == 0) base_per = per, base_prop = prop_per;
+        planar_us[i] = r.field_s * 1e6 / n;
         std::printf("%10d %9d %8.3f %9.1f %9.1f %9.1f %9.1f %11lld %5d %6d %5d %5d %4s %7.1f %11.2f %7.2f\n", r.triangles,
                     r.vertices, r.triangulate_s, r.propagate_ms, r.smooth_ms, r.field_s * 1e3,
                     r.propagate_ms + r.smooth_ms, (long long)r.smooth_updates, r.iterations, r.singularities, r.plus,
@@ -138,5 +192,25 @@ int main(int argc, char** argv) {
     std::printf("ms/NlogN x: whole field stage time per (N log2 N), prop x: propagation alone, relative to the first row\n"
                 "  (1.00 = n log n scaling); sum_ms = prop_ms + smooth_ms, field_ms = the whole compute_cross_field call;\n"
                 "  B/tri = peak bytes the field stage added, per triangle\n");
+
+    std::printf("\nfield bench on a surface: the sphere octant (n^2 triangles), default options, fastest of %d runs;\n"
+                "  expected: one singularity of k = -1; target: field time per triangle <= 1.5 x the plane's at 1M\n",
+                kRepeats);
+    std::printf("%10s %9s %9s %9s %9s %6s %5s %4s %10s %10s %7s\n", "triangles", "vertices", "prop_ms", "smooth_ms",
+                "field_ms", "sing", "k=-1", "PH", "us/tri", "plane us", "ratio");
+    for (int i = 0; i < n_targets; ++i) {
+        const int n = std::max(2, int(std::lround(std::sqrt(targets[i]))));
+        Run r = run_surface(n);
+        if (!r.ok) {
+            std::printf("%10d failed: %s\n", n * n, r.error.c_str());
+            continue;
+        }
+        const double us = r.field_s * 1e6 / r.triangles;
+        std::printf("%10d %9d %9.1f %9.1f %9.1f %6d %5d %4s %10.3f %10.3f %7.2f\n", r.triangles, r.vertices,
+                    r.propagate_ms, r.smooth_ms, r.field_s * 1e3, r.singularities, r.minus,
+                    r.poincare_hopf ? "ok" : "NO", us, planar_us[i], planar_us[i] > 0 ? us / planar_us[i] : 0.0);
+    }
+    std::printf("us/tri: the whole compute_cross_field call per triangle; plane us: the same on the plane's row of\n"
+                "  that size above; ratio: surface / plane\n");
     return 0;
 }

@@ -259,7 +259,7 @@ module crossblock
             cb_geometry_counts, cb_geometry_loop, cb_geometry_feature, cb_geometry_corner, &
             cb_geometry_measures, cb_geometry_write
   public :: cb_geometry_set_loop_name, cb_geometry_set_feature_name, cb_geometry_loop_name, &
-            cb_geometry_feature_name, cb_geometry_add_grade
+            cb_geometry_feature_name, cb_geometry_add_grade, cb_geometry_add_layer
   public :: cb_context_set_surface_options, cb_geometry_from_triangles, cb_geometry_is_surface, &
             cb_geometry_surface_summary, cb_geometry_surface_mesh, cb_geometry_surface_loop, &
             cb_geometry_surface_feature, cb_geometry_surface_corner, cb_geometry_surface_curvature, &
@@ -415,6 +415,15 @@ module crossblock
       real(c_double), value :: h, rate
       integer(c_int32_t) :: status
     end function cb_geometry_add_grade
+    ! name NUL-terminated.
+    function cb_geometry_add_layer(g, name, h1, rate, thickness) bind(C, name="cb_geometry_add_layer") &
+        result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t
+      type(c_ptr), value :: g
+      character(kind=c_char), intent(in) :: name(*)
+      real(c_double), value :: h1, rate, thickness
+      integer(c_int32_t) :: status
+    end function cb_geometry_add_layer
     function cb_geometry_set_size(g, size) bind(C, name="cb_geometry_set_size") result(status)
       import :: c_ptr, c_double, c_int32_t
       type(c_ptr), value :: g
@@ -905,7 +914,7 @@ module crossblock
             cbf_geometry_counts, cbf_geometry_loop, cbf_geometry_feature, cbf_geometry_corner, &
             cbf_geometry_measures, cbf_geometry_write
   public :: cbf_geometry_set_loop_name, cbf_geometry_set_feature_name, cbf_geometry_loop_name, &
-            cbf_geometry_feature_name, cbf_geometry_add_grade
+            cbf_geometry_feature_name, cbf_geometry_add_grade, cbf_geometry_add_layer
   public :: cbf_context_set_surface_options, cbf_geometry_from_triangles, cbf_geometry_is_surface, &
             cbf_geometry_surface_summary, cbf_geometry_surface_mesh, cbf_geometry_surface_loop, &
             cbf_geometry_surface_feature, cbf_geometry_surface_corner, cbf_geometry_surface_curvature, &
@@ -1295,6 +1304,18 @@ contains
     call finish(cb_geometry_add_grade(geom%ptr, to_c(name), h, rate), geom%ctx, &
                 "cbf_geometry_add_grade", ierr, geom%ptr)
   end subroutine cbf_geometry_add_grade
+
+  ! Adds a boundary layer on the loop called `name` (its own, or loop_<i> once validated):
+  ! across the wall h1 + (rate - 1) * distance within `thickness`, along it the isotropic size.
+  ! The name is looked up at validation; trailing blanks are not part of it.
+  subroutine cbf_geometry_add_layer(geom, name, h1, rate, thickness, ierr)
+    type(cbf_geometry), intent(in) :: geom
+    character(len=*), intent(in) :: name
+    real(c_double), intent(in) :: h1, rate, thickness
+    integer, intent(out), optional :: ierr
+    call finish(cb_geometry_add_layer(geom%ptr, to_c(name), h1, rate, thickness), geom%ctx, &
+                "cbf_geometry_add_layer", ierr, geom%ptr)
+  end subroutine cbf_geometry_add_layer
 
   ! Sets the global isotropic target size (> 0).
   subroutine cbf_geometry_set_size(geom, size, ierr)

@@ -271,6 +271,19 @@ cb_status cb_geometry_add_metric(cb_geometry* g, double x, double y, double h1, 
  */
 cb_status cb_geometry_add_grade(cb_geometry* g, const char* name, double h, double rate);
 
+/*
+ * Adds a boundary layer (issue 16; format v1 `layer NAME H1 G T`) on the loop called `name`
+ * (its own name or "loop_<i>"): at distance d < thickness from the loop the size across it is
+ * h1 + (rate - 1) * d, along it the isotropic size (the least of the size and the grades),
+ * aligned with the nearest wall tangent; beyond, a handover to the isotropic size (the manual
+ * of the format, docs/geometry-format.md, says how). Looked up at validation as a grade's name;
+ * a feature's name is refused there (CB_ERR_GEOMETRY), since a layer grows from a loop.
+ * Renaming the loop of a validated geometry renames its layers too. The text is copied.
+ * Errors: CB_ERR_USAGE (NULL geometry or name, h1 or thickness not > 0, rate not >= 1, a value
+ * not finite; a parsed geometry; a triangulated surface), CB_ERR_NOMEM.
+ */
+cb_status cb_geometry_add_layer(cb_geometry* g, const char* name, double h1, double rate, double thickness);
+
 /* Sets the global isotropic target size (> 0; default: bounding-box diagonal / 20). */
 cb_status cb_geometry_set_size(cb_geometry* g, double size);
 
@@ -386,9 +399,10 @@ cb_status cb_geometry_feature_name(const cb_geometry* g, int32_t feature, const 
  *     vertices = 2 pi chi (chi = V - E + F), holds to rounding.
  * The weld tolerance and the feature angle are settings of the context, not of cb_options,
  * because cleaning (and refusing) happens when the surface is loaded, before any options.
- * Only the geometry stage runs on a surface in this version: cb_decompose with options->until
- * after CB_STAGE_GEOMETRY gives CB_ERR_NOT_IMPLEMENTED (surface triangulation, that is
- * remeshing, is not implemented yet), and so do cb_result_svg and cb_geometry_write. The
+ * A surface runs to the field stage in this version: its triangulation is its own cleaned
+ * triangles (remeshing is not implemented yet) and the field's singularities have x, y, z.
+ * cb_decompose with options->until after CB_STAGE_FIELD gives CB_ERR_NOT_IMPLEMENTED (the
+ * message names the stage), and so do cb_result_svg, cb_result_msh and cb_geometry_write. The
  * planar views cb_geometry_loop, cb_geometry_feature and cb_geometry_corner are CB_ERR_USAGE
  * on a surface; cb_geometry_counts gives its loops, features and corners (0 metric samples),
  * cb_geometry_measures its area and target size (by default the bounding box's diagonal / 20,

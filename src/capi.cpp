@@ -29,6 +29,7 @@
 #include "layout/layout.hpp"
 #include "layout/layout_stage.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/surface_trimesh.hpp"
 #include "mesh/triangulate.hpp"
 #include "quad/mesh_stage.hpp"
 #include "quad/sound_collapses.hpp"
@@ -559,6 +560,23 @@ cb_status cb_geometry_add_grade(cb_geometry* g, const char* name, double h, doub
     });
 }
 
+cb_status cb_geometry_add_layer(cb_geometry* g, const char* name, double h1, double rate, double thickness) {
+    if (g && g->domain.is_surface()) return planar_only(g, "cb_geometry_add_layer");
+    if (g && !name) return usage(g->ctx, "cb_geometry_add_layer: name is NULL");
+    if (g && !(h1 > 0 && std::isfinite(h1) && rate >= 1 && std::isfinite(rate) && thickness > 0 &&
+               std::isfinite(thickness)))
+        return usage(g->ctx, "cb_geometry_add_layer: h1 and the thickness must be > 0 and the rate >= 1, all finite");
+    // As a grade's, the name is looked up at validation.
+    return build(g, "cb_geometry_add_layer", [&] {
+        Layer layer(&g->ctx->arena);
+        layer.name = name;
+        layer.h1 = h1;
+        layer.rate = rate;
+        layer.thickness = thickness;
+        g->domain.layers.push_back(std::move(layer));
+    });
+}
+
 cb_status cb_geometry_set_size(cb_geometry* g, double size) {
     if (g && !(size > 0)) return usage(g->ctx, "cb_geometry_set_size: the size must be > 0");
     return build(g, "cb_geometry_set_size", [&] { g->domain.size = size; });
@@ -618,6 +636,9 @@ cb_status set_part_name(cb_geometry* g, bool feature, int32_t index, const char*
         if (d.validated)
             for (Grade& grade : d.grades)
                 if (grade.feature == feature && grade.part == index) grade.name = text;
+        if (d.validated && !feature)
+            for (Layer& layer : d.layers)
+                if (layer.loop == index) layer.name = text;
         if (feature) {
             d.features[std::size_t(index)].name = text;
             d.features[std::size_t(index)].named = true;
@@ -945,7 +966,10 @@ void triangulate_stage(cb_result& r, const cb_options& o) {
         t.progress_user = const_cast<cb_options*>(&o);
     }
     void* p = r.ctx->arena.allocate(sizeof(TriMesh), alignof(TriMesh));
-    r.trimesh = new (p) TriMesh(triangulate(r.geometry->domain, metric, t, &r.ctx->arena));
+    // A surface's triangulation is, until remeshing comes, its own cleaned triangles.
+    const Domain& d = r.geometry->domain;
+    r.trimesh = new (p) TriMesh(d.is_surface() ? surface_trimesh(*d.surface, &r.ctx->arena)
+                                               : triangulate(d, metric, t, &r.ctx->arena));
     r.stage = CB_STAGE_TRIANGULATE;
     r.triangulate_ms = ms_since(start);
     if (!progress(o, CB_STAGE_TRIANGULATE, 1.0))
@@ -1054,12 +1078,13 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         if (!d.validated) validate_domain(d);
         if (!progress(o, CB_STAGE_GEOMETRY, 1.0))
             throw Failure(Status::cancelled, {}, "cancelled by the progress callback after geometry");
-        // Never a silent skip: the stages after geometry need the surface triangulation.
-        if (d.is_surface() && o.until > CB_STAGE_GEOMETRY)
+        // Never a silent skip: a surface runs triangulate (its own triangles) and field; the
+        // stages after field are not written for surfaces yet (issue 18).
+        if (d.is_surface() && o.until > CB_STAGE_FIELD)
             fail(Status::not_implemented, {},
-                 "%.200s: error: surface triangulation (remeshing) is not implemented yet: a triangulated "
-                 "surface runs to the geometry stage only (until = CB_STAGE_GEOMETRY, crossblock --until geometry)",
-                 d.name.c_str());
+                 "%.200s: error: the %s stage on a triangulated surface is not implemented yet: a triangulated "
+                 "surface runs to the field stage only (until = CB_STAGE_FIELD, crossblock --until field)",
+                 d.name.c_str(), "layout");
         void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
         cb_result* run = new (p) cb_result;
         run->ctx = ctx;
@@ -1164,6 +1189,14 @@ cb_status cb_result_msh(cb_result* r, const char** msh, size_t* length) {
         return render(r->ctx, msh, length, "cb_result_msh: msh is NULL", [&](std::pmr::string& out) {
             write_quadmesh_msh(r->geometry->domain, *r->layout, *r->quads, out);
         });
+    // Its physical groups are the planar loops' and features': not written for a surface yet.
+    if (r && r->trimesh && r->geometry->domain.is_surface()) {
+        if (msh) *msh = nullptr;
+        char message[Failure::kMessageCapacity];
+        std::snprintf(message, sizeof message, "%.200s: error: an MSH file of a triangulated surface is not "
+                      "implemented yet (the VTK file has the surface and its field)", r->geometry->domain.name.c_str());
+        return set_error(r->ctx, Status::not_implemented, {}, message);
+    }
     // The triangles only: a CFD code reads the mesh, the field is for looking at (VTK).
     return mesh_file(r, msh, length, "cb_result_msh",
                      [](const Domain& d, const TriMesh& m, const CrossField*, std::pmr::string& out) {

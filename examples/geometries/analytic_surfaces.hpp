@@ -209,6 +209,19 @@ inline Surface quarter_cylinder(double h = 2, int nu = 10, int nv = 10) {
     return s;
 }
 
+// x^2 + y^2 = 1 from polar angle 0 to pi, 0 <= z <= h: flat, four right corners (issue 18).
+inline Surface half_cylinder(double h = 2, int nu = 16, int nv = 8) {
+    Surface s;
+    s.name = "half_cylinder";
+    add_grid(s, nu, nv, [h](double u, double v) {
+        double a = u * kPi;
+        return Point{std::cos(a), std::sin(a), h * v};
+    });
+    s.total_curvature = 0;
+    s.corner_angles = {kPi / 2, kPi / 2, kPi / 2, kPi / 2};
+    return s;
+}
+
 // A patch u in [0, pi/2], v in [v0, v1] of the torus with radii R (of the centre circle) and r
 // (of the tube): K = cos v / (r (R + r cos v)), positive outside, negative inside; its integral
 // is (u1 - u0) (sin v1 - sin v0). The parameter lines are curvature lines: four right corners.

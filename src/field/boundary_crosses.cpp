@@ -5,6 +5,7 @@
 #include "core/failure.hpp"
 #include "field/angles.hpp"
 #include "field/field_steps.hpp"
+#include "geometry/surface.hpp"
 
 namespace crossblock {
 
@@ -19,6 +20,7 @@ double angle_at(Vec2 v, Vec2 a, Vec2 b) {
 struct Fan {
     double start = 0;  // direction of the first edge
     double angle = 0;  // counter-clockwise through the domain to the last edge
+    double end = 0;    // on a surface: direction of the last edge, as its last triangle sees it
     int32_t first_edge = -1, last_edge = -1;
 };
 
@@ -38,16 +40,22 @@ void for_each_fan(const TriMesh& m, const CrossField& f, int32_t v, Visit&& visi
         if (!edge_is_cut(m.edge_tags[std::size_t(3 * t + (i + 2) % 3)])) continue;
         Fan fan;
         fan.first_edge = e.triangle_edges[std::size_t(3 * t + (i + 2) % 3)];
-        fan.start = direction_in_frame(f, v, pv, m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])]);
+        fan.start = f.planar ? direction_in_frame(f, v, pv, m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])])
+                             : f.corner_direction[std::size_t(3 * t + i)];
         for (int32_t steps = 0;; ++steps) {
             if (steps > end - begin)
                 throw Failure(Status::internal, {}, "field: a fan round a boundary vertex does not close");
-            Vec2 a = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])];
-            Vec2 b = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 2) % 3)])];
-            fan.angle += angle_at(pv, a, b);
+            if (f.planar) {
+                Vec2 a = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 1) % 3)])];
+                Vec2 b = m.vertices[std::size_t(m.triangles[std::size_t(3 * t + (i + 2) % 3)])];
+                fan.angle += angle_at(pv, a, b);
+            } else {
+                fan.angle += f.corner_angle[std::size_t(3 * t + i)];  // in v's chart, as the start
+            }
             std::size_t vb = std::size_t(3 * t + (i + 1) % 3);  // edge vb is opposite a
             if (edge_is_cut(m.edge_tags[vb])) {
                 fan.last_edge = e.triangle_edges[vb];
+                if (!f.planar) fan.end = f.corner_direction[std::size_t(3 * t + i)] + f.corner_angle[std::size_t(3 * t + i)];
                 break;
             }
             t = m.neighbours[vb];
@@ -61,6 +69,13 @@ void for_each_fan(const TriMesh& m, const CrossField& f, int32_t v, Visit&& visi
 // angle - (misfit at the first edge) + (misfit at the last) is a whole number of quarter turns.
 // The misfits are those find_singularities gives the cut edges, so Poincare-Hopf adds up.
 int32_t quarter_turns(const TriMesh& m, const CrossField& f, int32_t v, const Fan& fan) {
+    if (!f.planar) {
+        // Each side of a cut is its own edge of the cut surface: the misfits as the fan's own
+        // triangles see them (find_singularities reads them the same way).
+        const double theta = f.theta[std::size_t(v)];
+        return int32_t(std::lround((fan.angle - reduce_quarter(theta - fan.start) + reduce_quarter(theta - fan.end)) /
+                                   kQuarterTurn));
+    }
     double misfit_first = boundary_misfit(m, f, v, fan.first_edge);
     double misfit_last = boundary_misfit(m, f, v, fan.last_edge);
     return int32_t(std::lround((fan.angle - misfit_first + misfit_last) / kQuarterTurn));
@@ -102,6 +117,11 @@ void no_empty_fan(const TriMesh& m, CrossField& f, int32_t v, const std::pmr::ve
 }  // namespace
 
 double boundary_misfit(const TriMesh& m, const CrossField& f, int32_t v, int32_t edge) {
+    if (!f.planar) {
+        // The edge from v, in v's chart (the planar code's direction a -> b is this or its
+        // reverse: the same modulo pi/2).
+        return reduce_quarter(f.theta[std::size_t(v)] - edge_direction_at(f, v, edge));
+    }
     const int32_t a = f.edges.edge_vertices[std::size_t(2 * edge)], b = f.edges.edge_vertices[std::size_t(2 * edge + 1)];
     return reduce_quarter(f.theta[std::size_t(v)] -
                           direction_in_frame(f, v, m.vertices[std::size_t(a)], m.vertices[std::size_t(b)]));
@@ -125,6 +145,14 @@ void assign_boundary_crosses(const Domain& domain, const TriMesh& m, CrossField&
             int32_t v = m.input_vertices[std::size_t(loop_start[std::size_t(k.loop)] + k.vertex)];
             domain_corner[std::size_t(v)] = int32_t(c);
         }
+    }
+
+    // On a surface the loop corners come from the Surface (Eq. 10 on intrinsic angles).
+    std::pmr::vector<int32_t> surface_corner_n(memory);
+    if (domain.is_surface()) {
+        surface_corner_n.assign(nv, -1);
+        for (const SurfaceCorner& c : domain.surface->corners)
+            if (std::size_t(c.vertex) < nv) surface_corner_n[std::size_t(c.vertex)] = c.n;
     }
 
     // Euler characteristic of the surface cut along loops and features: a vertex counts once
@@ -154,9 +182,11 @@ void assign_boundary_crosses(const Domain& domain, const TriMesh& m, CrossField&
         // angle, 2 where it is no corner); rounding the fan's angle again could disagree at a
         // tie such as 135 degrees.
         const bool loop_only = fans.size() == 1 && !(m.vertex_flags[v] & kVertexFeature);
-        int32_t n = corner >= 0 && fans.size() == 1 ? domain.corners[std::size_t(corner)].n
-                    : loop_only                     ? 2
-                                                    : int32_t(std::lround(w.angle / kQuarterTurn));
+        const int32_t surface_n = surface_corner_n.empty() ? -1 : surface_corner_n[v];
+        int32_t n = corner >= 0 && fans.size() == 1   ? domain.corners[std::size_t(corner)].n
+                    : loop_only && surface_n >= 0     ? surface_n
+                    : loop_only                       ? 2
+                                                      : int32_t(std::lround(w.angle / kQuarterTurn));
         double c = w.start + 0.5 * w.angle + (n % 2 ? kPi / 4 : 0.0);
         f.theta[v] = canonical_cross(c);
         f.fixed[v] = 1;
@@ -169,7 +199,7 @@ void assign_boundary_crosses(const Domain& domain, const TriMesh& m, CrossField&
             fc.start = fan.start;
             fc.n = quarter_turns(m, f, int32_t(v), fan);
             fc.domain_corner = corner;
-            if (fc.n != 2 || corner >= 0) f.corners.push_back(fc);
+            if (fc.n != 2 || corner >= 0 || surface_n >= 0) f.corners.push_back(fc);
         }
     }
 

@@ -50,8 +50,8 @@ struct FieldOptions {
 
 struct CrossField {
     explicit CrossField(std::pmr::memory_resource* m)
-        : edges(m), frames(m), theta(m), fixed(m), distance(m), edge_rotation(m), edge_delta(m),
-          angle_defect(m), triangle_k(m), singularities(m), corners(m) {}
+        : edges(m), frames(m), theta(m), fixed(m), distance(m), edge_rotation(m), edge_direction(m),
+          edge_delta(m), corner_direction(m), corner_angle(m), angle_defect(m), triangle_k(m), singularities(m), corners(m) {}
 
     MeshEdges edges;
 
@@ -65,12 +65,22 @@ struct CrossField {
     std::pmr::vector<double> edge_rotation;  // the frame rotation along the edge (parallel
                                              // transport); 0 in the plane
     bool planar = true;                      // every frame the same: edge_rotation all 0
+    // On a surface only (empty in the plane), 2 per edge: the edge's direction in its first
+    // vertex's chart, then in its second's (radians from u; design §9's vertex charts).
+    std::pmr::vector<double> edge_direction;
     // Delta theta of §4.8: on interior edges the smallest rotation, in (-pi/4, pi/4], unless
     // Eq. 20 moved it by pi/2; on loop and feature edges the change in the cross's misfit to
     // the edge (boundary_misfit), in (-pi/2, pi/2), which is what the fans' n_c count.
     std::pmr::vector<double> edge_delta;
 
     // Per triangle.
+    // On a surface only, 3 per triangle: the direction of corner i's first edge (to corner
+    // i + 1) in its vertex's chart, and the corner's angle there (the true angle on a loop or
+    // feature, scaled so the one-ring makes 2 pi elsewhere). The corner's last edge is at
+    // direction + angle: at a feature vertex this differs from edge_direction on the one
+    // cut edge where the ring closes, as the two sides of a cut are two edges of the cut surface.
+    std::pmr::vector<double> corner_direction;
+    std::pmr::vector<double> corner_angle;
     std::pmr::vector<double> angle_defect;   // integral of K over the triangle; 0 in the plane
     std::pmr::vector<int8_t> triangle_k;     // Eq. 19 index, 0 in a regular triangle
 

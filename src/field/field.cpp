@@ -18,8 +18,13 @@ CrossField compute_cross_field(const Domain& domain, const TriMesh& mesh, const 
     using Clock = std::chrono::steady_clock;
     CrossField f(memory);
     f.edges = build_mesh_edges(mesh, memory);
-    set_planar_frames(mesh, f);
-    FieldTargets targets = compute_targets(mesh, metric, memory);
+    // A surface: vertex charts and transport. The metric's targets (§4.1) are planar still,
+    // so a surface is given none (design §9; docs/cross-field.md).
+    if (mesh.is_surface())
+        set_surface_frames(mesh, f);
+    else
+        set_planar_frames(mesh, f);
+    FieldTargets targets = mesh.is_surface() ? FieldTargets(memory) : compute_targets(mesh, metric, memory);
     assign_boundary_crosses(domain, mesh, f, memory);
     Clock::time_point t0 = Clock::now();
     propagate_crosses(mesh, targets, options, f, memory);

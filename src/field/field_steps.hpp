@@ -25,6 +25,12 @@ FieldTargets compute_targets(const TriMesh& mesh, const Metric& metric, std::pmr
 // kept so that curved surfaces fit in without changing the steps below (design §5).
 void set_planar_frames(const TriMesh& mesh, CrossField& field);
 
+// The same on a triangulated surface (mesh.positions set; design §9): area-weighted vertex
+// normals, u along each vertex's first edge; vertex charts (one-ring angles scaled to make
+// 2 pi, true angles on loops and features so corners stay corners); per edge the transport
+// between the charts; per triangle its share of the angle defect (the chart's holonomy).
+void set_surface_frames(const TriMesh& mesh, CrossField& field);
+
 // Step 2 (§4.2): crosses on loop and feature vertices, fixed from now on; the corners (fans
 // between cut edges) with their n_c; the Euler characteristic of the cut surface.
 void assign_boundary_crosses(const Domain& domain, const TriMesh& mesh, CrossField& field,
@@ -45,6 +51,12 @@ void find_singularities(const TriMesh& mesh, const FieldOptions& options, CrossF
 
 // The direction of the segment from -> to in vertex v's tangent frame (radians from its u).
 double direction_in_frame(const CrossField& field, int32_t v, Vec2 from, Vec2 to);
+
+// On a surface: the direction of edge `edge` (which v is an end of) in v's chart.
+inline double edge_direction_at(const CrossField& f, int32_t v, int32_t edge) {
+    const std::size_t side = f.edges.edge_vertices[std::size_t(2 * edge)] == v ? 0 : 1;
+    return f.edge_direction[std::size_t(2 * edge) + side];
+}
 
 // How far vertex v's cross is from following cut edge `edge` (which v is on): in (-pi/4, pi/4].
 double boundary_misfit(const TriMesh& mesh, const CrossField& field, int32_t v, int32_t edge);

@@ -7,6 +7,7 @@
 #include "field/field_steps.hpp"
 #include "field/min_heap.hpp"
 #include "field/optimal_cross.hpp"
+#include "geometry/vec3_math.hpp"
 
 namespace crossblock {
 
@@ -16,13 +17,19 @@ enum : uint8_t { kFar = 0, kBand = 1, kAlive = 2 };
 
 double length(Vec2 a) { return std::sqrt(dot(a, a)); }
 
+// sqrt of the squared length, not hypot: surface points lie within 1e150 (triangle_soup.hpp),
+// so the squares stay finite, and this is the field's innermost loop.
+double distance(const Vec3& a, const Vec3& b) {
+    const Vec3 d = space::sub(a, b);
+    return std::sqrt(space::dot(d, d));
+}
+
 // Distance at x3 from a linear distance field with |grad d| = 1 through (x1, d1) and (x2, d2),
 // the finite-element update of fast marching on triangles. Returns infinity where the
 // characteristic reaching x3 does not cross edge x1 x2 (an obtuse angle at x1 or x2, or a
 // front arriving along the edge): the edge updates d1 + |x3 - x1|, d2 + |x3 - x2| hold there.
-double triangle_update(Vec2 x1, double d1, Vec2 x2, double d2, Vec2 x3) {
-    const Vec2 a = x1 - x3, b = x2 - x3;
-    const double aa = dot(a, a), bb = dot(b, b), ab = dot(a, b);
+// Only the Gram matrix of a = x1 - x3 and b = x2 - x3 enters: aa, bb, ab.
+double triangle_update(double aa, double bb, double ab, double d1, double d2) {
     const double det = aa * bb - ab * ab;
     if (!(det > 0)) return std::numeric_limits<double>::infinity();
     // With delta_i = d_i - d3 = g . (x_i - x3) and |g| = 1: delta^T G^-1 delta = 1, G the Gram
@@ -40,12 +47,23 @@ double triangle_update(Vec2 x1, double d1, Vec2 x2, double d2, Vec2 x3) {
     return d3;
 }
 
+double triangle_update(Vec2 x1, double d1, Vec2 x2, double d2, Vec2 x3) {
+    const Vec2 a = x1 - x3, b = x2 - x3;
+    return triangle_update(dot(a, a), dot(b, b), dot(a, b), d1, d2);
+}
+
+// On a surface: the same in the triangle unfolded into the plane, which keeps its Gram matrix.
+double triangle_update(const Vec3& x1, double d1, const Vec3& x2, double d2, const Vec3& x3) {
+    const Vec3 a = space::sub(x1, x3), b = space::sub(x2, x3);
+    return triangle_update(space::dot(a, a), space::dot(b, b), space::dot(a, b), d1, d2);
+}
+
 class Propagation {
 public:
     Propagation(const TriMesh& m, const FieldTargets& targets, const FieldOptions& options, CrossField& f,
                 std::pmr::memory_resource* memory)
         : m_(m), targets_(targets), options_(options), f_(f), state_(m.vertices.size(), kFar, memory),
-          heap_(m.vertex_count(), memory) {}
+          heap_(m.vertex_count(), memory), surface_(!f.planar) {}
 
     void run() {
         const int32_t nv = m_.vertex_count();
@@ -55,6 +73,15 @@ public:
                 state_[std::size_t(v)] = kAlive;
                 f_.distance[std::size_t(v)] = 0;
             }
+        if (surface_ && nv > 0 && heap_.empty()) {
+            bool any_fixed = false;
+            for (int32_t v = 0; v < nv && !any_fixed; ++v) any_fixed = f_.fixed[std::size_t(v)] != 0;
+            // Fast marching needs somewhere to start: a loop or a feature.
+            if (!any_fixed)
+                throw Failure(Status::not_implemented, {},
+                              "field: a closed surface without features is not implemented yet: the field "
+                              "starts from loops and features, and this surface has none");
+        }
         for (int32_t v = 0; v < nv; ++v)
             if (state_[std::size_t(v)] == kAlive) relax_from(v);
         while (!heap_.empty()) settle(heap_.pop());
@@ -70,6 +97,10 @@ private:
 
     // v has just become alive: its neighbours' distances may fall.
     void relax_from(int32_t v) {
+        if (surface_) {
+            relax_from_on_surface(v);
+            return;
+        }
         const Vec2 pv = m_.vertices[std::size_t(v)];
         const double dv = f_.distance[std::size_t(v)];
         const int32_t begin = f_.edges.vertex_triangle_start[std::size_t(v)];
@@ -93,6 +124,38 @@ private:
             const Vec2 pu = m_.vertices[std::size_t(u)];
             const double du = f_.distance[std::size_t(u)];
             d = std::fmin(d, std::fmin(du + length(pw - pu), triangle_update(pv, dv, pu, du, pw)));
+        }
+        if (d < f_.distance[std::size_t(w)]) {
+            f_.distance[std::size_t(w)] = d;
+            state_[std::size_t(w)] = kBand;
+            heap_.push_or_decrease(w, d);
+        }
+    }
+
+    // The same on a surface: lengths and triangles in space (each triangle unfolded).
+    void relax_from_on_surface(int32_t v) {
+        const double dv = f_.distance[std::size_t(v)];
+        const int32_t begin = f_.edges.vertex_triangle_start[std::size_t(v)];
+        const int32_t end = f_.edges.vertex_triangle_start[std::size_t(v) + 1];
+        for (int32_t s = begin; s < end; ++s) {
+            const int32_t t = f_.edges.vertex_triangles[std::size_t(s)];
+            const int32_t i = corner_of(m_, t, v);
+            const int32_t p = m_.triangles[std::size_t(3 * t + (i + 1) % 3)];
+            const int32_t q = m_.triangles[std::size_t(3 * t + (i + 2) % 3)];
+            relax_on_surface(v, dv, q, p);
+            relax_on_surface(v, dv, p, q);
+        }
+    }
+
+    void relax_on_surface(int32_t v, double dv, int32_t u, int32_t w) {
+        if (state_[std::size_t(w)] == kAlive) return;
+        const Vec3& pv = m_.positions[std::size_t(v)];
+        const Vec3& pw = m_.positions[std::size_t(w)];
+        double d = dv + distance(pw, pv);
+        if (state_[std::size_t(u)] == kAlive) {
+            const Vec3& pu = m_.positions[std::size_t(u)];
+            const double du = f_.distance[std::size_t(u)];
+            d = std::fmin(d, std::fmin(du + distance(pw, pu), triangle_update(pv, dv, pu, du, pw)));
         }
         if (d < f_.distance[std::size_t(w)]) {
             f_.distance[std::size_t(w)] = d;
@@ -153,6 +216,9 @@ private:
             const int32_t v2 = m_.triangles[std::size_t(3 * t + (i + 2) % 3)];
             if (state_[std::size_t(v1)] == kAlive && state_[std::size_t(v2)] == kAlive) {
                 add_estimate(v, t, i, v1, v2, p3, average);
+            } else if (surface_) {
+                relax_on_surface(v, dv, v2, v1);
+                relax_on_surface(v, dv, v1, v2);
             } else {
                 relax(p3, dv, v2, v1);
                 relax(p3, dv, v1, v2);
@@ -198,6 +264,19 @@ private:
                                 targets_.direction_weight[std::size_t(v)]) / 3;
         }
         const Vec2 gradient = targets_.has_gradients ? targets_.gradient[std::size_t(t)] : Vec2{};
+        if (surface_) {
+            // Appendix A in the triangle unfolded into the plane with v at the origin and v1 on
+            // the x axis: Eq. 41's smoothness term depends on the shape alone, and theta1,
+            // theta2 have been carried into v's chart along their edges. (No metric targets on
+            // a surface yet: compute_cross_field leaves them empty.)
+            const Vec3 a = space::sub(m_.positions[std::size_t(v1)], m_.positions[std::size_t(v)]);
+            const Vec3 b = space::sub(m_.positions[std::size_t(v2)], m_.positions[std::size_t(v)]);
+            const double la = std::sqrt(space::dot(a, a)), along = space::dot(a, b) / la;
+            const Vec2 x1{la, 0}, x2{along, std::sqrt(std::fmax(0.0, space::dot(b, b) - along * along))};
+            CrossEstimate c = optimal_cross(x1, x2, Vec2{0, 0}, theta1, theta2, Vec2{}, targets, options_.w1, 0);
+            average.add(c.theta, c.weight);
+            return;
+        }
         CrossEstimate c = optimal_cross(m_.vertices[std::size_t(v1)], m_.vertices[std::size_t(v2)], p3, theta1, theta2,
                                         gradient, targets, options_.w1, direction_weight);
         average.add(c.theta, c.weight);
@@ -209,6 +288,7 @@ private:
     CrossField& f_;
     std::pmr::vector<uint8_t> state_;
     IndexedMinHeap heap_;
+    bool surface_;  // lengths and triangles in space, crosses through the charts
 };
 
 }  // namespace

@@ -16,12 +16,27 @@ double orientation_in(const MeshEdges& e, int32_t edge, int32_t t) {
     return e.edge_triangles[std::size_t(2 * edge)] == t ? 1.0 : -1.0;
 }
 
+// On a surface, Delta theta along cut edge i of triangle t (from corner i + 1 to i + 2,
+// counter-clockwise in t): the change of the cross's misfit to the edge, each end's misfit
+// taken in t's corner there. A cut's two sides are two edges of the cut surface, and at a
+// feature vertex the chart's directions of the edge where the ring closes differ between them.
+double cut_delta_in(const TriMesh& m, const CrossField& f, int32_t t, int32_t i) {
+    const std::size_t a = std::size_t(3 * t + (i + 1) % 3), b = std::size_t(3 * t + (i + 2) % 3);
+    const double at_a = f.corner_direction[a];                      // a -> b is a's first edge
+    const double at_b = f.corner_direction[b] + f.corner_angle[b];  // b -> a is b's last edge
+    return reduce_quarter(f.theta[std::size_t(m.triangles[b])] - at_b) -
+           reduce_quarter(f.theta[std::size_t(m.triangles[a])] - at_a);
+}
+
 // Eq. 19: k = -(2/pi) (sum of Delta theta round the triangle + its angle defect).
-int32_t triangle_index(const CrossField& f, int32_t t) {
+int32_t triangle_index(const TriMesh& m, const CrossField& f, int32_t t) {
     double turn = f.angle_defect[std::size_t(t)];
     for (int32_t i = 0; i < 3; ++i) {
         int32_t edge = f.edges.triangle_edges[std::size_t(3 * t + i)];
-        turn += orientation_in(f.edges, edge, t) * f.edge_delta[std::size_t(edge)];
+        if (!f.planar && edge_is_cut(f.edges.edge_tags[std::size_t(edge)]))
+            turn += cut_delta_in(m, f, t, i);
+        else
+            turn += orientation_in(f.edges, edge, t) * f.edge_delta[std::size_t(edge)];
     }
     return int32_t(std::lround(-turn / (kPi / 2)));
 }
@@ -47,7 +62,7 @@ void find_singularities(const TriMesh& m, const FieldOptions& options, CrossFiel
     }
     f.triangle_k.resize(std::size_t(nt));
     for (int32_t t = 0; t < nt; ++t) {
-        int32_t k = triangle_index(f, t);
+        int32_t k = triangle_index(m, f, t);
         if (k < -128 || k > 127) throw Failure(Status::internal, {}, "field: a triangle index out of range");
         f.triangle_k[std::size_t(t)] = int8_t(k);
     }
@@ -64,7 +79,7 @@ void find_singularities(const TriMesh& m, const FieldOptions& options, CrossFiel
                 if (f.triangle_k[std::size_t(u)] != -f.triangle_k[std::size_t(t)]) continue;
                 const double old_delta = f.edge_delta[std::size_t(edge)];
                 f.edge_delta[std::size_t(edge)] = old_delta - std::copysign(kPi / 2, old_delta);
-                if (triangle_index(f, t) == 0 && triangle_index(f, u) == 0) {
+                if (triangle_index(m, f, t) == 0 && triangle_index(m, f, u) == 0) {
                     f.triangle_k[std::size_t(t)] = 0;
                     f.triangle_k[std::size_t(u)] = 0;
                     ++f.cancelled_pairs;
@@ -82,6 +97,13 @@ void find_singularities(const TriMesh& m, const FieldOptions& options, CrossFiel
         if (k == 0) continue;
         index_sum += k;
         const int32_t* tri = &m.triangles[std::size_t(3 * t)];
+        if (m.is_surface()) {
+            const Vec3 &a = m.positions[std::size_t(tri[0])], &b = m.positions[std::size_t(tri[1])],
+                       &d = m.positions[std::size_t(tri[2])];
+            f.singularities.push_back(
+                Singularity{t, k, Vec3{(a.x + b.x + d.x) / 3, (a.y + b.y + d.y) / 3, (a.z + b.z + d.z) / 3}});
+            continue;
+        }
         Vec2 c = (1.0 / 3) * (m.vertices[std::size_t(tri[0])] + m.vertices[std::size_t(tri[1])] + m.vertices[std::size_t(tri[2])]);
         f.singularities.push_back(Singularity{t, k, Vec3{c.x, c.y, 0}});
     }

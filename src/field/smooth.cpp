@@ -4,11 +4,20 @@
 #include "field/angles.hpp"
 #include "field/field_steps.hpp"
 #include "field/golden_section.hpp"
+#include "geometry/vec3_math.hpp"
 #include "mesh/quality.hpp"
 
 namespace crossblock {
 
 namespace {
+
+// A triangle's area in space (a surface mesh).
+double surface_triangle_area(const TriMesh& m, int32_t t) {
+    const Vec3& a = m.positions[std::size_t(m.triangles[std::size_t(3 * t)])];
+    const Vec3& b = m.positions[std::size_t(m.triangles[std::size_t(3 * t + 1)])];
+    const Vec3& c = m.positions[std::size_t(m.triangles[std::size_t(3 * t + 2)])];
+    return 0.5 * space::length(space::cross(space::sub(b, a), space::sub(c, a)));
+}
 
 // Eq. 18 at one node: sum_j w_j xi(theta, theta_j) = (W - A cos 4 theta - B sin 4 theta) / 2
 // once the neighbours' terms are gathered into W, A and B; written as (W - R cos(4 theta - p)) / 2
@@ -38,7 +47,7 @@ void smooth_crosses(const TriMesh& m, const FieldOptions& options, CrossField& f
     for (int32_t k = 0; k < ne; ++k)
         for (int32_t side = 0; side < 2; ++side) {
             int32_t t = e.edge_triangles[std::size_t(2 * k + side)];
-            if (t >= 0) weight[std::size_t(k)] += triangle_area(m, t);
+            if (t >= 0) weight[std::size_t(k)] += f.planar ? triangle_area(m, t) : surface_triangle_area(m, t);
         }
     // Edges round each vertex.
     std::pmr::vector<int32_t> start(nv + 1, 0, memory);
@@ -58,6 +67,18 @@ void smooth_crosses(const TriMesh& m, const FieldOptions& options, CrossField& f
     for (std::size_t v = 0; v < nv; ++v) {
         cos4[v] = std::cos(4 * f.theta[v]);
         sin4[v] = std::sin(4 * f.theta[v]);
+    }
+
+    // On a surface, cos 4 rho and sin 4 rho of every edge's transport: a neighbour's cross
+    // carried over is then the cached one turned by a product, no trigonometry either.
+    std::pmr::vector<double> cos4_rotation(memory), sin4_rotation(memory);
+    if (!f.planar) {
+        cos4_rotation.resize(std::size_t(ne));
+        sin4_rotation.resize(std::size_t(ne));
+        for (std::size_t k = 0; k < std::size_t(ne); ++k) {
+            cos4_rotation[k] = std::cos(4 * f.edge_rotation[k]);
+            sin4_rotation[k] = std::sin(4 * f.edge_rotation[k]);
+        }
     }
 
     std::pmr::vector<uint8_t> active(nv, 0, memory), next(nv, 0, memory);
@@ -83,8 +104,11 @@ void smooth_crosses(const TriMesh& m, const FieldOptions& options, CrossField& f
                     a_sum += w * cos4[std::size_t(u)];
                     b_sum += w * sin4[std::size_t(u)];
                 } else {
-                    a_sum += w * std::cos(4 * (f.theta[std::size_t(u)] + rotation));
-                    b_sum += w * std::sin(4 * (f.theta[std::size_t(u)] + rotation));
+                    // cos, sin of 4 (theta_u + rho), rho = +-edge_rotation (from u's side).
+                    const double c = cos4_rotation[std::size_t(k)];
+                    const double sn = a == u ? sin4_rotation[std::size_t(k)] : -sin4_rotation[std::size_t(k)];
+                    a_sum += w * (cos4[std::size_t(u)] * c - sin4[std::size_t(u)] * sn);
+                    b_sum += w * (sin4[std::size_t(u)] * c + cos4[std::size_t(u)] * sn);
                 }
             }
             const LocalEnergy energy(total_weight, a_sum, b_sum);

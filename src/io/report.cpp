@@ -46,6 +46,21 @@ void write_grades(const Domain& d, JsonWriter& json) {
     json.end_array();
 }
 
+// The boundary layers of issue 16, as the grades: only when there are some.
+void write_layers(const Domain& d, JsonWriter& json) {
+    if (d.layers.empty()) return;
+    json.begin_array("layers");
+    for (const Layer& l : d.layers) {
+        json.begin_object();
+        json.string("name", l.name);
+        json.number("h1", l.h1);
+        json.number("rate", l.rate);
+        json.number("thickness", l.thickness);
+        json.end_object();
+    }
+    json.end_array();
+}
+
 // The geometry object's counts for a triangulated surface: its loops (every one a "hole" but
 // the first), features and corners.
 void write_surface_counts(const Surface& s, JsonWriter& json) {
@@ -103,7 +118,7 @@ void write_field(const TriMesh& m, const CrossField& f, JsonWriter& json) {
         json.begin_object();
         json.number("x", p.x);
         json.number("y", p.y);
-        json.number("z", 0);  // a planar domain
+        json.number("z", m.is_surface() ? m.positions[std::size_t(c.vertex)].z : 0);  // 0: a planar domain
         json.integer("n", c.n);
         json.end_object();
     }
@@ -220,6 +235,7 @@ void write_report(const RunSummary& run, std::pmr::string& out) {
     json.number("w2", run.w2);
     write_part_names(d, json, out.get_allocator().resource());
     write_grades(d, json);
+    write_layers(d, json);
     json.end_object();
     if (d.is_surface()) write_surface(*d.surface, json);
 

@@ -78,7 +78,18 @@ void write_trimesh_vtk(const Domain& d, const TriMesh& m, const CrossField* fiel
     out += "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
     append_integer(out, n);
     out += " double\n";
-    for (Vec2 p : m.vertices) append_planar_point(out, p.x, p.y);
+    if (m.is_surface()) {
+        for (const Vec3& p : m.positions) {  // a surface in space
+            append_number(out, p.x);
+            out += ' ';
+            append_number(out, p.y);
+            out += ' ';
+            append_number(out, p.z);
+            out += '\n';
+        }
+    } else {
+        for (Vec2 p : m.vertices) append_planar_point(out, p.x, p.y);
+    }
     out += "CELLS ";
     append_integer(out, t);
     out += ' ';

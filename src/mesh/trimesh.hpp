@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 
 namespace crossblock {
 
@@ -29,12 +30,16 @@ constexpr uint8_t kVertexSmallAngle = 16; // an input vertex where two input seg
 
 struct TriMesh {
     explicit TriMesh(std::pmr::memory_resource* m)
-        : vertices(m), vertex_flags(m), vertex_owner(m), triangles(m), neighbours(m),
+        : vertices(m), positions(m), vertex_flags(m), vertex_owner(m), triangles(m), neighbours(m),
           edge_tags(m), input_vertices(m) {}
 
     // Vertices: the input points first, in the order of their first appearance in the domain
     // (loops in order, then features; duplicates merged), then the vertices refinement added.
     std::pmr::vector<Vec2> vertices;
+    // A triangulated surface (design §9): the 3-D points, one per vertex, and vertices holds
+    // their (x, y) for writers that draw a plane. Empty for a planar mesh, whose triangles
+    // alone are counter-clockwise in the plane; a surface's are oriented alike instead.
+    std::pmr::vector<Vec3> positions;
     std::pmr::vector<uint8_t> vertex_flags;   // kVertex* bits
     // The loop or feature a vertex lies on, in the tag encoding above. A vertex on several
     // (a feature end on a loop, a junction of features) names the first: loops before features,
@@ -56,6 +61,7 @@ struct TriMesh {
     // sum(loop sizes before l) + k; feature points may share a vertex with others.
     std::pmr::vector<int32_t> input_vertices;
 
+    bool is_surface() const { return !positions.empty(); }
     int32_t vertex_count() const { return int32_t(vertices.size()); }
     int32_t triangle_count() const { return int32_t(triangles.size() / 3); }
 };

@@ -99,10 +99,20 @@ printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n' >"$TMP/flat.obj"
 run 2 "a face of zero area" --until geometry "$TMP/flat.obj"
 check "zero area: the face named" has "$ERR" "flat.obj:4:1: error: the face on line 4 is degenerate"
 
-# --- the stages after geometry are not there yet: exit 3, said so --------------------------
+# --- the field stage (issue 18): the surface's own triangles, its singularities in space ----
+
+run 0 "the sphere octant to the field stage" --until field --quiet --vtk -o "$TMP/field" --report "$TMP/octant.json" \
+    "$EXAMPLES/sphere_octant.obj"
+check "field: Poincare-Hopf" has "$TMP/octant.json" '"poincare_hopf_ok": true'
+check "field: one 3-valent point, in space" has "$TMP/octant.json" '"singularities": \[{"k": -1, "x": [-0-9.e]*, "y": [-0-9.e]*, "z": 0\.'
+check "field: a VTK file" test -s "$TMP/field/sphere_octant.vtk"
+run 0 "the hemisphere to the field stage" --until field --quiet --report - "$EXAMPLES/hemisphere.off"
+check "field: four 3-valent points on the hemisphere" has "$OUT" '"negative": 4, "positive": 0'
+
+# --- the stages after field are not there yet: exit 3, said so ----------------------------
 
 run 3 "a surface to the mesh stage" --quiet -o "$TMP/later" "$EXAMPLES/sphere_octant.obj"
-check "later stages: not implemented" has "$ERR" "surface triangulation (remeshing) is not implemented yet"
+check "later stages: not implemented" has "$ERR" "the layout stage on a triangulated surface is not implemented yet"
 check "later stages: nothing written" empty_dir "$TMP/later"
 run 3 "an SVG of a surface" --until geometry --svg -o "$TMP/svg" "$EXAMPLES/sphere_octant.obj"
 check "an SVG of a surface: not implemented" has "$ERR" "not implemented yet"
