@@ -178,7 +178,7 @@ inline double loop_distance(const std::vector<Vec2>& a, const std::vector<Vec2>&
         const std::vector<Vec2>& q = pass == 0 ? b : a;
         for (Vec2 v : p)
             for (std::size_t i = 0; i < q.size(); ++i)
-                best = std::min(best, point_segment_distance(v, q[i], q[(i + 1) % q.size()]));
+                best = std::min(best, cbtest::point_segment_distance(v, q[i], q[(i + 1) % q.size()]));
     }
     return best;
 }

@@ -31,20 +31,28 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Edges shorter than this many target sizes count against a quad in the smoother's eyes.
 constexpr double kShortEdge = 0.25;
-// How far of the way towards its neighbours along the arc a boundary vertex may slide.
-constexpr double kSlide = 0.35;
+// A boundary vertex slides along its arc at most kReach target sizes from its first place,
+// and keeps at least kKeep of its first distance to the vertices before and after it on the
+// arc: a boundary quad never shrinks to a sliver beside its neighbour.
+constexpr double kReach = 1.0;
+constexpr double kKeep = 0.5;
+// The repair and the polish make no move that leaves two neighbouring quads' areas (each over
+// its target cell area) further apart than this, unless they were already: the contract's
+// limit is 10.
+constexpr double kAreaJump = 8;
 
 class Smoother {
 public:
     Smoother(QuadMesh& mesh, const Layout& layout, const Metric& metric, const SmoothOptions& options,
              std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), corner_list_(memory),
-          neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory),
+          neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory), origin_(memory), scratch_windows_(memory),
           box_start_(memory), boxes_(memory), tensor_(memory), largest_size_(memory), quality_(memory), after_(memory),
           spokes_(memory), wings_(memory), work_(memory), next_work_(memory), inverted_(memory), low_(memory),
           mark_(memory), stale_(memory), was_inverted_(memory), order_(memory) {
         build_adjacency();
         build_metric_tensors(metric);
+        measure_along_arcs();
         build_arc_windows();
     }
 
@@ -460,17 +468,25 @@ private:
     }
 
     // Arc length along the Layout's polylines: along_[i] for point i of its arc, from the arc's
-    // first point. Each on_arc vertex slides within a window round where the arc's points put
-    // it: kSlide of the way towards the vertices before and after it on the arc (on_arc or
-    // fixed, or the arc's ends). So the boundary keeps its order and the divisions' spacing,
-    // and no boundary edge shrinks below 1 - 2 kSlide of what it was.
-    void build_arc_windows() {
+    // first point.
+    void measure_along_arcs() {
         along_.assign(layout_.points.size(), 0);
         for (const LayoutArc& a : layout_.arcs)
             for (int32_t i = a.first + 1; i < a.first + a.count; ++i) {
                 const Vec2 d = layout_.points[std::size_t(i)] - layout_.points[std::size_t(i - 1)];
                 along_[std::size_t(i)] = along_[std::size_t(i - 1)] + std::sqrt(dot(d, d));
             }
+    }
+
+    // Each on_arc vertex slides within a window round where it is, between the vertices before
+    // and after it on the arc (on_arc or fixed, or the arc's ends) as they are now, by the
+    // limits of kReach and kKeep. So the boundary keeps its order and, near enough, the
+    // divisions' spacing. The windows are measured again between the phases (and the
+    // polish's passes), so that a row of boundary vertices can shift together where one quad
+    // needs it: a rung that leaves a corner of a block's side at a slant is put straight only
+    // when the vertices beyond it on the opposite side make way.
+    void build_arc_windows() {
+        const bool first_time = origin_.empty();
         const std::size_t n = mesh_.vertices.size();
         window_of_.assign(n, -1);
         windows_.clear();
@@ -501,11 +517,17 @@ private:
             const double hi = i + 1 < entries.size() && entries[i + 1].first.first == e
                                   ? entries[i + 1].first.second
                                   : arc_length(layout_.arcs[std::size_t(e)]);
-            // ... and never more than half a target size (a landing's arc may be long).
-            const double reach = 0.5 * local_size(v);
+            // The same vertices come in the same order every time: the windows never let two
+            // cross.
+            if (first_time) origin_.push_back({here, here - lo, hi - here});
+            const Origin& o = origin_[windows_.size()];
+            const double reach = kReach * local_size(v);
+            // Half the slack to each neighbour, for it may move towards v in the same pass.
+            const double slack_lo = std::max(0.0, here - lo - kKeep * o.gap_before);
+            const double slack_hi = std::max(0.0, hi - here - kKeep * o.gap_after);
             Window w;
-            w.lo = here - std::min(kSlide * std::max(here - lo, 0.0), reach);
-            w.hi = here + std::min(kSlide * std::max(hi - here, 0.0), reach);
+            w.lo = std::min(here, std::max(here - 0.5 * slack_lo, o.at - reach));
+            w.hi = std::max(here, std::min(here + 0.5 * slack_hi, o.at + reach));
             w.first = first_piece(layout_.arcs[std::size_t(e)], w.lo);
             window_of_[std::size_t(v)] = int32_t(windows_.size());
             windows_.push_back(w);
@@ -724,15 +746,70 @@ private:
     }
 
     // The best Score round v by a compass search of eight directions. Returns whether v moved.
-    bool optimise_vertex(int32_t v, double threshold) {
+    // With guard_areas, a move that leaves a jump of area round v (area_jump_round) above
+    // kAreaJump and above what it was is not made.
+    bool optimise_vertex(int32_t v, double threshold, bool guard_areas) {
         if (!movable(v)) return false;
         build_star(v, false);
         bool moved = false;
         const Compass compass;
+        const Vec2 old = at(v);
         compass_search<Score>(
             v, compass, star_score(v, threshold), [&](const Score&) { return star_score(v, threshold); },
             [](const Score& a, const Score& b) { return a.better_than(b); }, &moved);
-        return moved;
+        return moved && (!guard_areas || keeps_areas(v, old));
+    }
+
+    // ---- Areas: the contract's neighbour area ratio (design §10), which the corners and edges
+    // do not see: a boundary vertex slid for a better corner can leave a sliver beside a
+    // full quad. ----
+
+    // Whether v, moved from old to where it is, may stay: else it goes back to old.
+    bool keeps_areas(int32_t v, Vec2 old) {
+        const double after = area_jump_round(v);
+        if (!(after > kAreaJump)) return true;
+        const Vec2 moved = at(v);
+        mesh_.vertices[std::size_t(v)] = old;
+        const double before = area_jump_round(v);
+        if (after <= before) {
+            mesh_.vertices[std::size_t(v)] = moved;
+            return true;
+        }
+        return false;
+    }
+
+    // The largest ratio of two quads' areas, each over its target cell area, across an edge of
+    // a quad round v; an inverted or flat quad counts as infinitely far from any.
+    double area_jump_round(int32_t v) const {
+        double worst = 1;
+        for (int32_t i = quad_start_[std::size_t(v)]; i < quad_start_[std::size_t(v) + 1]; ++i) {
+            const int32_t q = quad_list_[std::size_t(i)];
+            const int32_t* c = mesh_.quads.data() + 4 * std::size_t(q);
+            const double aq = relative_area(q);
+            for (int32_t k = 0; k < 4; ++k) {
+                const int32_t a = c[k], b = c[(k + 1) & 3];
+                for (int32_t j = quad_start_[std::size_t(a)]; j < quad_start_[std::size_t(a) + 1]; ++j) {
+                    const int32_t r = quad_list_[std::size_t(j)];
+                    const int32_t* d = mesh_.quads.data() + 4 * std::size_t(r);
+                    if (r == q || std::find(d, d + 4, b) == d + 4) continue;
+                    const double ar = relative_area(r);
+                    worst = std::max(worst, aq > 0 && ar > 0 ? std::max(aq / ar, ar / aq) : HUGE_VAL);
+                }
+            }
+        }
+        return worst;
+    }
+
+    // The quad's area over its target cell area (h1 h2 by the mean of its corners' tensors).
+    double relative_area(int32_t quad) const {
+        const int32_t* c = mesh_.quads.data() + 4 * std::size_t(quad);
+        const Vec2 d1 = at(c[2]) - at(c[0]), d2 = at(c[3]) - at(c[1]);
+        const double area = 0.5 * cross(d1, d2);
+        if (uniform_size_ > 0) return area / (uniform_size_ * uniform_size_);
+        std::array<double, 3> m{0, 0, 0};
+        for (int32_t k = 0; k < 4; ++k)
+            for (std::size_t i = 0; i < 3; ++i) m[i] += 0.25 * tensor_[std::size_t(c[k])][i];
+        return area * std::sqrt(std::max(0.0, m[0] * m[2] - m[1] * m[1]));
     }
 
     // Inverted quads first (design §7: never output one): their movable vertices are
@@ -756,7 +833,7 @@ private:
             }
             for (int32_t v : work_) mark_[std::size_t(v)] = 0;
             for (int32_t v : work_)
-                if (optimise_vertex(v, 0.2)) refresh_round(v);
+                if (optimise_vertex(v, 0.2, false)) refresh_round(v);
             // The inverted ones among the quads round the work (those inverted before are),
             // in the order of the mesh as a scan would find them.
             inverted_.clear();
@@ -939,11 +1016,12 @@ private:
 
     // What the sweeps left below the repair threshold, optimised a vertex at a time.
     void repair() {
+        build_arc_windows();
         measure_below(std::max(options_.repair_below, options_.polish_below));
         for (int32_t pass = 0; pass < 3; ++pass) {
             bool moved = false;
             for (int32_t v = 0; v < int32_t(mesh_.vertices.size()); ++v)
-                if (movable(v) && cached_worst(v) < options_.repair_below && optimise_vertex(v, options_.repair_below)) {
+                if (movable(v) && cached_worst(v) < options_.repair_below && optimise_vertex(v, options_.repair_below, true)) {
                     refresh_round(v);
                     moved = true;
                 }
@@ -970,9 +1048,10 @@ private:
         compass.stop_fraction = 1e-4;
         compass.iterations = 80;
         bool moved = false;
+        const Vec2 old = at(v);
         const double best = compass_search<double>(
             v, compass, start, [&](double so_far) { return try_place(v, so_far + 1e-12); }, better, &moved);
-        if (!moved) return 0;
+        if (!moved || !keeps_areas(v, old)) return 0;
         star_worst(v, -HUGE_VAL);
         commit_star();
         touch_round(v);
@@ -999,6 +1078,7 @@ private:
         for (int32_t q = 0; q < mesh_.quad_count(); ++q)
             if (quality_[std::size_t(q)] < options_.polish_below) low_.push_back(q);
         for (int32_t pass = 0; pass < options_.polish_passes; ++pass) {
+            if (pass > 0) slide_windows_on();
             std::sort(low_.begin(), low_.end());
             low_.erase(std::unique(low_.begin(), low_.end()), low_.end());
             low_.erase(std::remove_if(low_.begin(), low_.end(),
@@ -1027,6 +1107,23 @@ private:
         }
     }
 
+    // The windows measured again from where the vertices are now; an on_arc vertex whose
+    // window changed may gain from a search again.
+    void slide_windows_on() {
+        scratch_windows_.assign(windows_.begin(), windows_.end());
+        build_arc_windows();
+        for (std::size_t i = 0; i < windows_.size(); ++i)
+            if (windows_[i].lo != scratch_windows_[i].lo || windows_[i].hi != scratch_windows_[i].hi) window_changed_ = true;
+        if (!window_changed_) return;
+        window_changed_ = false;
+        for (std::size_t v = 0; v < window_of_.size(); ++v) {
+            const int32_t w = window_of_[v];
+            if (w >= 0 && (windows_[std::size_t(w)].lo != scratch_windows_[std::size_t(w)].lo ||
+                           windows_[std::size_t(w)].hi != scratch_windows_[std::size_t(w)].hi))
+                stale_[v] = 1;
+        }
+    }
+
     QuadMesh& mesh_;
     const Layout& layout_;
     const std::array<Vec2, 16> eight_ = directions_round(8), sixteen_ = directions_round(16);
@@ -1052,6 +1149,14 @@ private:
     };
     std::pmr::vector<int32_t> window_of_;
     std::pmr::vector<Window> windows_;
+    // Per window: where the arc's points first put its vertex (its arc length), and how far it
+    // was then from the entries before and after it on the arc.
+    struct Origin {
+        double at = 0, gap_before = 0, gap_after = 0;
+    };
+    std::pmr::vector<Origin> origin_;
+    std::pmr::vector<Window> scratch_windows_;                  // slide_windows_on: the windows before
+    bool window_changed_ = false;
     std::pmr::vector<int32_t> box_start_;                       // per arc: its first run box in boxes_ (-1: none yet)
     std::pmr::vector<std::array<double, 4>> boxes_;             // run_boxes
     std::pmr::vector<std::array<double, 3>> tensor_;            // per vertex: its metric tensor (none when uniform)
