@@ -15,8 +15,8 @@
 namespace {
 
 // Today's counts of domains that meet the contract (see the test cases' comment).
-constexpr int32_t kAdversarialOk = 106;
-constexpr int32_t kAerofoilOk = 11;
+constexpr int32_t kAdversarialOk = 117;
+constexpr int32_t kAerofoilOk = 12;
 
 cbtest::FamilyTally adversarial_slice(uint64_t first, int32_t count) {
     cbtest::FamilyTally tally;

@@ -35,11 +35,12 @@ constexpr double kShortEdge = 0.25;
 // and keeps at least kKeep of its first distance to the vertices before and after it on the
 // arc: a boundary quad never shrinks to a sliver beside its neighbour.
 constexpr double kReach = 1.0;
-constexpr double kKeep = 0.5;
+constexpr double kKeep = 0.35;
 // The repair and the polish make no move that leaves two neighbouring quads' areas (each over
-// its target cell area) further apart than this, unless they were already: the contract's
-// limit is 10.
-constexpr double kAreaJump = 8;
+// its target cell area) further apart than this, unless they were already: just inside the
+// contract's 10 (a tighter guard forbids more good moves than it saves: 8 met the contract
+// on 10 fewer of the adversarial seeds 0-599 than 9.5).
+constexpr double kAreaJump = 9.5;
 
 class Smoother {
 public:
