@@ -41,6 +41,9 @@ constexpr double kKeep = 0.35;
 // contract's 10 (a tighter guard forbids more good moves than it saves: 8 met the contract
 // on 10 fewer of the adversarial seeds 0-599 than 9.5).
 constexpr double kAreaJump = 9.5;
+// relieve_area_jumps: its passes, and the worst quad quality it may lower a star to.
+constexpr int32_t kAreaPasses = 8;
+constexpr double kAreaKeepQuality = 0.4;
 
 class Smoother {
 public:
@@ -73,6 +76,7 @@ public:
         result.sweeps = smooth();
         repair();
         polish();
+        relieve_area_jumps();
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
         return result;
@@ -1106,6 +1110,66 @@ private:
             }
             if (gain < 1e-6) break;
         }
+    }
+
+    // Area jumps the polish left (it sees no areas): the movable vertices of the quads on either
+    // side of a jump above kAreaJump, each moved to lower the largest jump round it while its
+    // worst quad stays at or above min(what it was, kAreaKeepQuality); a few passes, until
+    // none is left or a pass moves nothing. The mesh is scanned once; after that only the
+    // quads round what moved can have changed.
+    void relieve_area_jumps() {
+        // Two quads across an edge are both round its ends: so only round a vertex whose quads'
+        // areas spread wider than kAreaJump can a jump be, and only their vertices are asked.
+        const int32_t quads = mesh_.quad_count();
+        after_.resize(std::size_t(quads));
+        for (int32_t q = 0; q < quads; ++q) after_[std::size_t(q)] = relative_area(q);
+        work_.clear();
+        for (int32_t u = 0; u < int32_t(mesh_.vertices.size()); ++u) {
+            double least = HUGE_VAL, most = 0;
+            for (int32_t i = quad_start_[std::size_t(u)]; i < quad_start_[std::size_t(u) + 1]; ++i) {
+                const double a = after_[std::size_t(quad_list_[std::size_t(i)])];
+                least = std::min(least, a);
+                most = std::max(most, a);
+            }
+            if (!(least > 0 && most <= kAreaJump * least) && most > 0)
+                for (int32_t i = quad_start_[std::size_t(u)]; i < quad_start_[std::size_t(u) + 1]; ++i)
+                    for (int32_t k = 0; k < 4; ++k) {
+                        const int32_t v = mesh_.quads[std::size_t(4 * quad_list_[std::size_t(i)] + k)];
+                        if (movable(v) && !mark_[std::size_t(v)] && area_jump_round(v) > kAreaJump) add_work(v);
+                    }
+        }
+        for (int32_t pass = 0; pass < kAreaPasses && !work_.empty(); ++pass) {
+            next_work_.assign(work_.begin(), work_.end());
+            for (int32_t v : next_work_) mark_[std::size_t(v)] = 0;
+            work_.clear();
+            for (int32_t v : next_work_) {
+                if (!relieve_vertex(v)) continue;
+                // What it moved may have moved the jump to a neighbour.
+                for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
+                    const int32_t w = neighbour_list_[std::size_t(i)];
+                    if (movable(w) && area_jump_round(w) > kAreaJump) add_work(w);
+                }
+                if (area_jump_round(v) > kAreaJump) add_work(v);
+            }
+        }
+        for (int32_t v : work_) mark_[std::size_t(v)] = 0;
+        work_.clear();
+    }
+
+    // A compass search of v's place for the least area_jump_round, its worst quad kept as said.
+    bool relieve_vertex(int32_t v) {
+        build_star(v, false);
+        const double keep = std::min(star_worst(v, -HUGE_VAL), kAreaKeepQuality);
+        const auto value = [&]() {
+            const double worst = star_worst(v, -HUGE_VAL);
+            return worst > 0 && worst >= keep ? -area_jump_round(v) : -HUGE_VAL;
+        };
+        bool moved = false;
+        compass_search<double>(
+            v, Compass{}, -area_jump_round(v), [&](double) { return value(); }, [](double a, double b) { return a > b + 1e-9; },
+            &moved);
+        if (moved) refresh_round(v);
+        return moved;
     }
 
     // The windows measured again from where the vertices are now; an on_arc vertex whose
