@@ -72,9 +72,11 @@ public:
     }
 
     // Two pieces that touch (the same, or sharing a point) are one place of the input, so two
-    // vertices close on them are the mesh's doing; two that do not touch are the input's.
+    // vertices close on them are the mesh's doing; two that do not touch are the input's. On
+    // two curves they touch where an end of one lies on the other: a feature from a loop's
+    // vertex or side, two features from one point.
     bool touch(const InputPiece& u, const InputPiece& v) const {
-        if (u.curve != v.curve) return false;
+        if (u.curve != v.curve) return meet(u, v) || meet(v, u);
         const int32_t c = u.curve, n = int32_t(points(c).size());
         auto ends = [&](const InputPiece& s, int32_t point) {
             return s.index == point || (s.index + 1) % n == point;
@@ -84,6 +86,17 @@ public:
         if (v.point) return ends(u, v.index);
         if (u.index == v.index) return true;
         return ends(u, v.index) || ends(u, (v.index + 1) % n);
+    }
+
+    // Whether an end of piece a (its point, or either end of its segment) lies on piece b.
+    bool meet(const InputPiece& a, const InputPiece& b) const {
+        const Vec2 ends[2] = {point(a.curve, a.index), point(a.curve, a.index + 1)};
+        for (int32_t k = 0; k < (a.point ? 1 : 2); ++k) {
+            const double d = b.point ? distance(ends[k], point(b.curve, b.index))
+                                     : segment_distance(ends[k], point(b.curve, b.index), point(b.curve, b.index + 1));
+            if (d <= on_input_) return true;
+        }
+        return false;
     }
 
     // The angle of the input wedge at p that holds direction `inside` (a quad corner's
