@@ -48,24 +48,33 @@ inline OnInput on_input(const crossblock::Domain& d, Vec2 p, double tolerance) {
     return best;
 }
 
-// Two vertices the input puts closer than the limit: both on the input, and not on the same or
-// neighbouring pieces of one curve (two input vertices, or the two sides of a gap).
+// Two vertices the input puts closer than the limit: both on the input, on pieces of it (an
+// input point, or a segment) that do not meet, whatever their curves: two input vertices, the
+// two sides of a gap. A feature that leaves a loop's vertex or side meets it there.
 inline bool input_short(const crossblock::Domain& d, Vec2 p, Vec2 q, double tolerance) {
     const OnInput a = on_input(d, p, tolerance), b = on_input(d, q, tolerance);
     if (a.curve < 0 || b.curve < 0) return false;
-    if (a.at >= 0 && b.at >= 0) return a.at != b.at || a.curve != b.curve;
-    if (a.curve != b.curve) return true;
     const int32_t loops = int32_t(d.loops.size());
-    const std::size_t n = a.curve < loops ? d.loops[std::size_t(a.curve)].points.size()
-                                          : d.features[std::size_t(a.curve - loops)].points.size();
-    auto ends = [&](int32_t segment) { return std::pair<std::size_t, std::size_t>{std::size_t(segment), (std::size_t(segment) + 1) % n}; };
-    auto touches = [&](const OnInput& s, const OnInput& t) {  // s a segment
-        const auto [s0, s1] = ends(-1 - s.at);
-        if (t.at >= 0) return std::size_t(t.at) == s0 || std::size_t(t.at) == s1;
-        const auto [t0, t1] = ends(-1 - t.at);
-        return s0 == t0 || s0 == t1 || s1 == t0 || s1 == t1;
+    // A piece as a segment (a point is a segment of no length).
+    auto piece = [&](const OnInput& o) {
+        const auto& pts = o.curve < loops ? d.loops[std::size_t(o.curve)].points
+                                          : d.features[std::size_t(o.curve - loops)].points;
+        if (o.at >= 0) return std::pair<Vec2, Vec2>{pts[std::size_t(o.at)], pts[std::size_t(o.at)]};
+        const std::size_t i = std::size_t(-1 - o.at);
+        return std::pair<Vec2, Vec2>{pts[i], pts[(i + 1) % pts.size()]};
     };
-    return a.at < 0 ? !touches(a, b) : !touches(b, a);
+    auto point_segment = [](Vec2 x, Vec2 s0, Vec2 s1) {
+        const double len2 = (s1.x - s0.x) * (s1.x - s0.x) + (s1.y - s0.y) * (s1.y - s0.y);
+        double t = len2 > 0 ? ((x.x - s0.x) * (s1.x - s0.x) + (x.y - s0.y) * (s1.y - s0.y)) / len2 : 0;
+        t = std::clamp(t, 0.0, 1.0);
+        return distance(x, {s0.x + t * (s1.x - s0.x), s0.y + t * (s1.y - s0.y)});
+    };
+    const auto [a0, a1] = piece(a);
+    const auto [b0, b1] = piece(b);
+    // Input pieces do not cross (validation), so they meet only where an end of one is on the other.
+    const double gap = std::min({point_segment(a0, b0, b1), point_segment(a1, b0, b1), point_segment(b0, a0, a1),
+                                 point_segment(b1, a0, a1)});
+    return gap > tolerance;
 }
 
 // The sharpest input wedge at p: the least angle between the input directions that leave it,
