@@ -50,7 +50,8 @@ public:
     Smoother(QuadMesh& mesh, const Layout& layout, const Metric& metric, const SmoothOptions& options,
              std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), corner_list_(memory),
-          neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory), origin_(memory), scratch_windows_(memory),
+          neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory),
+          origin_(memory), scratch_windows_(memory), areas_(memory),
           box_start_(memory), boxes_(memory), tensor_(memory), largest_size_(memory), quality_(memory), after_(memory),
           spokes_(memory), wings_(memory), work_(memory), next_work_(memory), inverted_(memory), low_(memory),
           mark_(memory), stale_(memory), was_inverted_(memory), order_(memory) {
@@ -491,10 +492,12 @@ private:
     // needs it: a rung that leaves a corner of a block's side at a slant is put straight only
     // when the vertices beyond it on the opposite side make way.
     void build_arc_windows() {
-        const bool first_time = origin_.empty();
+        const bool first_time = origin_of_.empty();
         const std::size_t n = mesh_.vertices.size();
+        if (first_time) origin_of_.assign(n, -1);
         window_of_.assign(n, -1);
         windows_.clear();
+        window_vertex_.clear();
         double scale = 0;
         for (const Vec2& p : layout_.points) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
         // Entries ((arc, arc length), vertex): the on_arc vertices, and the fixed vertices on
@@ -522,10 +525,11 @@ private:
             const double hi = i + 1 < entries.size() && entries[i + 1].first.first == e
                                   ? entries[i + 1].first.second
                                   : arc_length(layout_.arcs[std::size_t(e)]);
-            // The same vertices come in the same order every time: the windows never let two
-            // cross.
-            if (first_time) origin_.push_back({here, here - lo, hi - here});
-            const Origin& o = origin_[windows_.size()];
+            if (first_time) {
+                origin_of_[std::size_t(v)] = int32_t(origin_.size());
+                origin_.push_back({here, here - lo, hi - here});
+            }
+            const Origin& o = origin_[std::size_t(origin_of_[std::size_t(v)])];
             const double reach = kReach * local_size(v);
             // Half the slack to each neighbour, for it may move towards v in the same pass.
             const double slack_lo = std::max(0.0, here - lo - kKeep * o.gap_before);
@@ -536,6 +540,7 @@ private:
             w.first = first_piece(layout_.arcs[std::size_t(e)], w.lo);
             window_of_[std::size_t(v)] = int32_t(windows_.size());
             windows_.push_back(w);
+            window_vertex_.push_back(v);
         }
     }
 
@@ -1121,13 +1126,13 @@ private:
         // Two quads across an edge are both round its ends: so only round a vertex whose quads'
         // areas spread wider than kAreaJump can a jump be, and only their vertices are asked.
         const int32_t quads = mesh_.quad_count();
-        after_.resize(std::size_t(quads));
-        for (int32_t q = 0; q < quads; ++q) after_[std::size_t(q)] = relative_area(q);
+        areas_.resize(std::size_t(quads));
+        for (int32_t q = 0; q < quads; ++q) areas_[std::size_t(q)] = relative_area(q);
         work_.clear();
         for (int32_t u = 0; u < int32_t(mesh_.vertices.size()); ++u) {
             double least = HUGE_VAL, most = 0;
             for (int32_t i = quad_start_[std::size_t(u)]; i < quad_start_[std::size_t(u) + 1]; ++i) {
-                const double a = after_[std::size_t(quad_list_[std::size_t(i)])];
+                const double a = areas_[std::size_t(quad_list_[std::size_t(i)])];
                 least = std::min(least, a);
                 most = std::max(most, a);
             }
@@ -1178,15 +1183,8 @@ private:
         scratch_windows_.assign(windows_.begin(), windows_.end());
         build_arc_windows();
         for (std::size_t i = 0; i < windows_.size(); ++i)
-            if (windows_[i].lo != scratch_windows_[i].lo || windows_[i].hi != scratch_windows_[i].hi) window_changed_ = true;
-        if (!window_changed_) return;
-        window_changed_ = false;
-        for (std::size_t v = 0; v < window_of_.size(); ++v) {
-            const int32_t w = window_of_[v];
-            if (w >= 0 && (windows_[std::size_t(w)].lo != scratch_windows_[std::size_t(w)].lo ||
-                           windows_[std::size_t(w)].hi != scratch_windows_[std::size_t(w)].hi))
-                stale_[v] = 1;
-        }
+            if (windows_[i].lo != scratch_windows_[i].lo || windows_[i].hi != scratch_windows_[i].hi)
+                stale_[std::size_t(window_vertex_[i])] = 1;
     }
 
     QuadMesh& mesh_;
@@ -1214,14 +1212,16 @@ private:
     };
     std::pmr::vector<int32_t> window_of_;
     std::pmr::vector<Window> windows_;
-    // Per window: where the arc's points first put its vertex (its arc length), and how far it
-    // was then from the entries before and after it on the arc.
+    std::pmr::vector<int32_t> window_vertex_;                   // per window: its vertex
+    // Per on_arc vertex (origin_of_: its index, or -1): where the arc's points first put it (its
+    // arc length), and how far it was then from the entries before and after it on the arc.
     struct Origin {
         double at = 0, gap_before = 0, gap_after = 0;
     };
+    std::pmr::vector<int32_t> origin_of_;
     std::pmr::vector<Origin> origin_;
     std::pmr::vector<Window> scratch_windows_;                  // slide_windows_on: the windows before
-    bool window_changed_ = false;
+    std::pmr::vector<double> areas_;                            // relieve_area_jumps: relative_area per quad
     std::pmr::vector<int32_t> box_start_;                       // per arc: its first run box in boxes_ (-1: none yet)
     std::pmr::vector<std::array<double, 4>> boxes_;             // run_boxes
     std::pmr::vector<std::array<double, 3>> tensor_;            // per vertex: its metric tensor (none when uniform)
