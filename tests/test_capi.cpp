@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include "capi_context.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -64,15 +66,7 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // A context that destroys itself, so a failed REQUIRE does not leak it.
-struct Context {
-    cb_context* ctx = nullptr;
-    Context() { REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK); }
-    explicit Context(cb_context* c) : ctx(c) {}
-    ~Context() { cb_context_destroy(ctx); }
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-    operator cb_context*() const { return ctx; }
-};
+using Context = cbtest::CapiContext;
 
 cb_geometry* parse_ok(cb_context* ctx, const std::string& text, const char* name = "test.cbg",
                       int32_t format = CB_FORMAT_AUTO) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "capi_context.hpp"
 #include "quad_file_readers.hpp"
 
 namespace {
@@ -15,14 +16,7 @@ namespace {
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // A context that destroys itself, so a failed REQUIRE does not leak it.
-struct Context {
-    cb_context* ctx = nullptr;
-    Context() { REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK); }
-    ~Context() { cb_context_destroy(ctx); }
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-    operator cb_context*() const { return ctx; }
-};
+using Context = cbtest::CapiContext;
 
 std::string errmsg(cb_context* ctx) { return cb_context_errmsg(ctx); }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "capi_context.hpp"
 #include "../examples/geometries/analytic_surfaces.hpp"
 #include "crossblock.h"
 
@@ -19,14 +20,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Context {
-    cb_context* ctx = nullptr;
-    Context() { REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK); }
-    ~Context() { cb_context_destroy(ctx); }
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-    operator cb_context*() const { return ctx; }
-};
+using Context = cbtest::CapiContext;
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 std::string errmsg(cb_context* ctx) { return cb_context_errmsg(ctx); }
