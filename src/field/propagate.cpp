@@ -15,7 +15,10 @@ namespace {
 
 enum : uint8_t { kFar = 0, kBand = 1, kAlive = 2 };
 
-double length(Vec2 a) { return std::sqrt(dot(a, a)); }
+double distance(Vec2 a, Vec2 b) {
+    const Vec2 d = a - b;
+    return std::sqrt(dot(d, d));
+}
 
 // sqrt of the squared length, not hypot: surface points lie within 1e150 (triangle_soup.hpp),
 // so the squares stay finite, and this is the field's innermost loop.
@@ -97,63 +100,37 @@ private:
 
     // v has just become alive: its neighbours' distances may fall.
     void relax_from(int32_t v) {
-        if (surface_) {
-            relax_from_on_surface(v);
-            return;
-        }
-        const Vec2 pv = m_.vertices[std::size_t(v)];
         const double dv = f_.distance[std::size_t(v)];
         const int32_t begin = f_.edges.vertex_triangle_start[std::size_t(v)];
         const int32_t end = f_.edges.vertex_triangle_start[std::size_t(v) + 1];
         for (int32_t s = begin; s < end; ++s) {
             const int32_t t = f_.edges.vertex_triangles[std::size_t(s)];
             const int32_t i = corner_of(m_, t, v);
-            const int32_t p = m_.triangles[std::size_t(3 * t + (i + 1) % 3)];
-            const int32_t q = m_.triangles[std::size_t(3 * t + (i + 2) % 3)];
-            relax(pv, dv, q, p);
-            relax(pv, dv, p, q);
+            relax_both(v, dv, m_.triangles[std::size_t(3 * t + (i + 1) % 3)], m_.triangles[std::size_t(3 * t + (i + 2) % 3)]);
+        }
+    }
+
+    // The distances of a and b (a triangle's other corners) from alive v: in the plane, or on a
+    // surface with lengths and triangles in space (each triangle unfolded).
+    void relax_both(int32_t v, double dv, int32_t a, int32_t b) {
+        if (surface_) {
+            relax(m_.positions, v, dv, b, a);
+            relax(m_.positions, v, dv, a, b);
+        } else {
+            relax(m_.vertices, v, dv, b, a);
+            relax(m_.vertices, v, dv, a, b);
         }
     }
 
     // Lowers the distance of w from alive v, and from alive v and u together.
-    void relax(Vec2 pv, double dv, int32_t u, int32_t w) {
+    template <class Point>
+    void relax(const std::pmr::vector<Point>& at, int32_t v, double dv, int32_t u, int32_t w) {
         if (state_[std::size_t(w)] == kAlive) return;
-        const Vec2 pw = m_.vertices[std::size_t(w)];
-        double d = dv + length(pw - pv);
-        if (state_[std::size_t(u)] == kAlive) {
-            const Vec2 pu = m_.vertices[std::size_t(u)];
-            const double du = f_.distance[std::size_t(u)];
-            d = std::fmin(d, std::fmin(du + length(pw - pu), triangle_update(pv, dv, pu, du, pw)));
-        }
-        if (d < f_.distance[std::size_t(w)]) {
-            f_.distance[std::size_t(w)] = d;
-            state_[std::size_t(w)] = kBand;
-            heap_.push_or_decrease(w, d);
-        }
-    }
-
-    // The same on a surface: lengths and triangles in space (each triangle unfolded).
-    void relax_from_on_surface(int32_t v) {
-        const double dv = f_.distance[std::size_t(v)];
-        const int32_t begin = f_.edges.vertex_triangle_start[std::size_t(v)];
-        const int32_t end = f_.edges.vertex_triangle_start[std::size_t(v) + 1];
-        for (int32_t s = begin; s < end; ++s) {
-            const int32_t t = f_.edges.vertex_triangles[std::size_t(s)];
-            const int32_t i = corner_of(m_, t, v);
-            const int32_t p = m_.triangles[std::size_t(3 * t + (i + 1) % 3)];
-            const int32_t q = m_.triangles[std::size_t(3 * t + (i + 2) % 3)];
-            relax_on_surface(v, dv, q, p);
-            relax_on_surface(v, dv, p, q);
-        }
-    }
-
-    void relax_on_surface(int32_t v, double dv, int32_t u, int32_t w) {
-        if (state_[std::size_t(w)] == kAlive) return;
-        const Vec3& pv = m_.positions[std::size_t(v)];
-        const Vec3& pw = m_.positions[std::size_t(w)];
+        const Point& pv = at[std::size_t(v)];
+        const Point& pw = at[std::size_t(w)];
         double d = dv + distance(pw, pv);
         if (state_[std::size_t(u)] == kAlive) {
-            const Vec3& pu = m_.positions[std::size_t(u)];
+            const Point& pu = at[std::size_t(u)];
             const double du = f_.distance[std::size_t(u)];
             d = std::fmin(d, std::fmin(du + distance(pw, pu), triangle_update(pv, dv, pu, du, pw)));
         }
@@ -216,12 +193,8 @@ private:
             const int32_t v2 = m_.triangles[std::size_t(3 * t + (i + 2) % 3)];
             if (state_[std::size_t(v1)] == kAlive && state_[std::size_t(v2)] == kAlive) {
                 add_estimate(v, t, i, v1, v2, p3, average);
-            } else if (surface_) {
-                relax_on_surface(v, dv, v2, v1);
-                relax_on_surface(v, dv, v1, v2);
             } else {
-                relax(p3, dv, v2, v1);
-                relax(p3, dv, v1, v2);
+                relax_both(v, dv, v1, v2);
             }
         }
         if (average.empty()) {
