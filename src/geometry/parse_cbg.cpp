@@ -286,6 +286,14 @@ private:
         return name;
     }
 
+    // A size rule's growth rate: a number >= 1 (each cell about that many times its neighbour).
+    double growth_rate(const char* what) {
+        const SourceLocation at = in_.here();
+        const double rate = in_.number(what);
+        if (!(rate >= 1)) in_.fail_at(Status::geometry, at, "%s must be >= 1, found %g", what, rate);
+        return rate;
+    }
+
     // `grade NAME H G` (issue 16). The name may be given later in the file, or be a default
     // name (loop_<i>), so validation looks it up; its token's place is kept for that message.
     void grade() {
@@ -294,9 +302,7 @@ private:
         g.name = name.text;
         g.where = name.where;
         g.h = positive("the grade's size h");
-        SourceLocation at = in_.here();
-        g.rate = in_.number("the grade's rate g");
-        if (!(g.rate >= 1)) in_.fail_at(Status::geometry, at, "the grade's rate g must be >= 1, found %g", g.rate);
+        g.rate = growth_rate("the grade's rate g");
         in_.expect_line_end("'grade name h g'");
         d_.grades.push_back(std::move(g));
     }
@@ -308,9 +314,7 @@ private:
         l.name = name.text;
         l.where = name.where;
         l.h1 = positive("the layer's first height h1");
-        SourceLocation at = in_.here();
-        l.rate = in_.number("the layer's rate g");
-        if (!(l.rate >= 1)) in_.fail_at(Status::geometry, at, "the layer's rate g must be >= 1, found %g", l.rate);
+        l.rate = growth_rate("the layer's rate g");
         l.thickness = positive("the layer's thickness t");
         in_.expect_line_end("'layer name h1 g t'");
         d_.layers.push_back(std::move(l));
