@@ -42,6 +42,36 @@ struct Run {
     std::size_t field_peak = 0;  // bytes the field stage added to the mesh's
 };
 
+// The field computed kRepeats times on the same mesh, the fastest run's times kept (this
+// machine's speed drifts by a third from one minute to the next), and what it found.
+void time_field(const crossblock::Domain& domain, const crossblock::TriMesh& mesh, const crossblock::Metric& metric,
+                CountingResource& counting, Run& r) {
+    for (int repeat = 0; repeat < kRepeats; ++repeat) {
+        const std::size_t before = counting.live;
+        counting.reset_peak();
+        auto t2 = std::chrono::steady_clock::now();
+        crossblock::CrossField field =
+            crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
+        auto t3 = std::chrono::steady_clock::now();
+        const double field_s = std::chrono::duration<double>(t3 - t2).count();
+        if (repeat == 0 || field_s < r.field_s) r.field_s = field_s;
+        if (repeat == 0 || field.propagate_ms + field.smooth_ms < r.propagate_ms + r.smooth_ms) {
+            r.propagate_ms = field.propagate_ms;
+            r.smooth_ms = field.smooth_ms;
+        }
+        r.field_peak = counting.peak - before;
+        r.smooth_updates = field.smooth_updates;
+        r.iterations = field.smooth_iterations_run;
+        r.singularities = int32_t(field.singularities.size());
+        r.plus = field.singularity_count(1);
+        r.minus = field.singularity_count(-1);
+        r.cancelled = field.cancelled_pairs;
+        r.corners = int32_t(field.corners.size());
+        r.euler = field.euler_characteristic;
+        r.poincare_hopf = field.poincare_hopf_ok;
+    }
+}
+
 Run run(double h) {
     Run r;
     std::pmr::monotonic_buffer_resource domain_memory;
@@ -59,32 +89,7 @@ Run run(double h) {
         r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
         r.triangles = mesh.triangle_count();
         r.vertices = mesh.vertex_count();
-        // The field is computed kRepeats times on the same mesh and the fastest run's times
-        // kept: this machine's speed drifts by a third from one minute to the next.
-        for (int repeat = 0; repeat < kRepeats; ++repeat) {
-            const std::size_t before = counting.live;
-            counting.reset_peak();
-            auto t2 = std::chrono::steady_clock::now();
-            crossblock::CrossField field =
-                crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
-            auto t3 = std::chrono::steady_clock::now();
-            const double field_s = std::chrono::duration<double>(t3 - t2).count();
-            if (repeat == 0 || field_s < r.field_s) r.field_s = field_s;
-            if (repeat == 0 || field.propagate_ms + field.smooth_ms < r.propagate_ms + r.smooth_ms) {
-                r.propagate_ms = field.propagate_ms;
-                r.smooth_ms = field.smooth_ms;
-            }
-            r.field_peak = counting.peak - before;
-            r.smooth_updates = field.smooth_updates;
-            r.iterations = field.smooth_iterations_run;
-            r.singularities = int32_t(field.singularities.size());
-            r.plus = field.singularity_count(1);
-            r.minus = field.singularity_count(-1);
-            r.cancelled = field.cancelled_pairs;
-            r.corners = int32_t(field.corners.size());
-            r.euler = field.euler_characteristic;
-            r.poincare_hopf = field.poincare_hopf_ok;
-        }
+        time_field(domain, mesh, metric, counting, r);
         r.ok = true;
     } catch (const crossblock::Failure& f) {
         r.error = f.message();
@@ -111,27 +116,7 @@ Run run_surface(int n) {
         r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
         r.triangles = mesh.triangle_count();
         r.vertices = mesh.vertex_count();
-        for (int repeat = 0; repeat < kRepeats; ++repeat) {
-            const std::size_t before = counting.live;
-            counting.reset_peak();
-            auto t2 = std::chrono::steady_clock::now();
-            crossblock::CrossField field =
-                crossblock::compute_cross_field(domain, mesh, metric, crossblock::FieldOptions{}, &counting);
-            auto t3 = std::chrono::steady_clock::now();
-            const double field_s = std::chrono::duration<double>(t3 - t2).count();
-            if (repeat == 0 || field_s < r.field_s) r.field_s = field_s;
-            if (repeat == 0 || field.propagate_ms + field.smooth_ms < r.propagate_ms + r.smooth_ms) {
-                r.propagate_ms = field.propagate_ms;
-                r.smooth_ms = field.smooth_ms;
-            }
-            r.field_peak = counting.peak - before;
-            r.smooth_updates = field.smooth_updates;
-            r.iterations = field.smooth_iterations_run;
-            r.singularities = int32_t(field.singularities.size());
-            r.plus = field.singularity_count(1);
-            r.minus = field.singularity_count(-1);
-            r.poincare_hopf = field.poincare_hopf_ok;
-        }
+        time_field(domain, mesh, metric, counting, r);
         r.ok = true;
     } catch (const crossblock::Failure& f) {
         r.error = f.message();
