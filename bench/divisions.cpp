@@ -165,7 +165,7 @@ Row run(const Case& c) {
         stage = "layout";
         t0 = Clock::now();
         crossblock::Layout layout =
-            crossblock::compute_layout(domain, mesh, field, crossblock::SeparatrixOptions{}, &memory);
+            crossblock::compute_layout(domain, mesh, field, metric, crossblock::SeparatrixOptions{}, &memory);
         r.layout_ms = ms_since(t0);
         r.segments = int32_t(layout.arcs.size());
         r.blocks = int32_t(layout.blocks.size());

@@ -165,7 +165,7 @@ void run(const Case& c) {
         const CrossField field = compute_cross_field(d, tri, metric, fo, &arena);
         t_field = ms_since(t);
         t = Clock::now();
-        const Layout layout = compute_layout(d, tri, field, SeparatrixOptions{}, &arena);
+        const Layout layout = compute_layout(d, tri, field, metric, SeparatrixOptions{}, &arena);
         t_layout = ms_since(t);
         t = Clock::now();
         Divisions divisions = compute_divisions(layout, metric, DivisionOptions{}, &arena);

@@ -583,7 +583,9 @@ cb_status cb_result_triangle_adjacency(const cb_result* r, const int32_t** neigh
  *       -sum of k over the singularities + sum over the corners of (2 - n_c) = 4 chi.
  *   singularity i: its index k, the paper's valence - 4 (k = -1 is a 3-valent node, +1 a
  *     5-valent one); (x, y, z), the centroid of the singular triangle, where the layout
- *     puts the singular point (z = 0 in the plane); and that triangle. In triangle order.
+ *     puts the singular point (z = 0 in the plane) unless it pinches a 3-valent one in a
+ *     sharp corner's wedge (its layout node then says where it went); and that triangle.
+ *     In triangle order.
  *   field_corner i: a boundary vertex where separatrices leave the boundary, n_c - 1 of
  *     them: every corner of the geometry (cb_geometry_corner), and every other vertex of a
  *     loop or a feature where the cross turns by other than a half turn (n_c != 2). A

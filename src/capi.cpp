@@ -996,9 +996,10 @@ void field_stage(cb_result& r, const cb_options& o) {
 // layout is a Failure(Status::stage), never a result.
 void layout_stage(cb_result& r, const cb_options& o) {
     Clock::time_point start = Clock::now();
+    Metric metric(r.geometry->domain, o.size);  // the triangulation's metric, built the same way
     void* p = r.ctx->arena.allocate(sizeof(Layout), alignof(Layout));
     r.layout = new (p) Layout(
-        compute_layout(r.geometry->domain, *r.trimesh, *r.field, SeparatrixOptions{}, &r.ctx->arena));
+        compute_layout(r.geometry->domain, *r.trimesh, *r.field, metric, SeparatrixOptions{}, &r.ctx->arena));
     r.stage = CB_STAGE_LAYOUT;
     r.layout_ms = ms_since(start);
     if (!progress(o, CB_STAGE_LAYOUT, 1.0))

@@ -38,7 +38,7 @@ struct LayoutRun {
             fo.w1 = domain.w1;
             fo.w2 = domain.w2;
             field.emplace(crossblock::compute_cross_field(domain, *mesh, *metric, fo, &arena));
-            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, crossblock::SeparatrixOptions{}, &arena));
+            layout.emplace(crossblock::compute_layout(domain, *mesh, *field, *metric, crossblock::SeparatrixOptions{}, &arena));
         } catch (const crossblock::Failure& f) {
             error = f.message();
         }

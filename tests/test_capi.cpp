@@ -2224,11 +2224,12 @@ std::vector<std::string> layout_problems(const cb_result* r, const LayoutView& v
         if (v.node_at[3 * std::size_t(i) + 2] != 0) bad(at + "z is not 0");
         if (kind == CB_NODE_SINGULARITY) {
             double x = 0, y = 0;
+            int32_t k = 0;
             if (ref < 0 || ref >= v.singularities ||
-                cb_result_singularity(r, ref, nullptr, &x, &y, nullptr, nullptr) != CB_OK)
+                cb_result_singularity(r, ref, &k, &x, &y, nullptr, nullptr) != CB_OK)
                 bad(at + "singularity ref " + std::to_string(ref) + " out of range");
-            else if (x != node_x(i) || y != node_y(i))
-                bad(at + "not at its singularity");
+            else if ((x != node_x(i) || y != node_y(i)) && k != -1)  // only 3-valent points leave sharp wedges
+                bad(at + "not at its singularity, and k = " + std::to_string(k));
         } else if (kind == CB_NODE_CORNER) {
             int32_t vertex = -1;
             if (ref < 0 || ref >= v.field_corners ||

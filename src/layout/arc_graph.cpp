@@ -165,16 +165,19 @@ private:
     void make_singularity_nodes() {
         std::pmr::vector<int32_t> node_of(field_.singularities.size(), -1, memory_);
         std::pmr::vector<uint8_t> used(field_.singularities.size(), 0, memory_);
+        // Where the point is: where its separatrices start (layout/unpinch.hpp may have moved
+        // it from the field's centroid).
+        std::pmr::vector<Vec2> at(field_.singularities.size(), Vec2{0, 0}, memory_);
+        for (std::size_t k = 0; k < at.size(); ++k) at[k] = {field_.singularities[k].at.x, field_.singularities[k].at.y};
         for (int32_t s = 0; s < line_count(); ++s) {
+            if (line(s).source == SeparatrixSource::singularity && !line(s).points.empty())
+                at[std::size_t(line(s).source_index)] = line(s).points.front();
             if (line(s).end == SeparatrixEnd::withdrawn) continue;
             if (line(s).source == SeparatrixSource::singularity) used[std::size_t(line(s).source_index)] = 1;
             if (line(s).end == SeparatrixEnd::singularity) used[std::size_t(line(s).end_ref)] = 1;
         }
-        for (std::size_t k = 0; k < used.size(); ++k) {
-            if (!used[k]) continue;
-            const Vec3& c = field_.singularities[k].at;
-            node_of[k] = add_node(Vec2{c.x, c.y}, NodeKind::singularity, int32_t(k));
-        }
+        for (std::size_t k = 0; k < used.size(); ++k)
+            if (used[k]) node_of[k] = add_node(at[k], NodeKind::singularity, int32_t(k));
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
             if (l.end == SeparatrixEnd::withdrawn) continue;

@@ -20,6 +20,7 @@ Layout build_layout(const Domain& domain, const TriMesh& mesh, const CrossField&
     layout.separatrices.t_junctions = separatrices.t_junctions;
     layout.separatrices.withdrawn = separatrices.withdrawn;
     layout.separatrices.narrow_snaps = separatrices.narrow_snaps;
+    layout.separatrices.unpinched = separatrices.unpinched;
 
     build_arc_graph(domain, mesh, field, layout, memory);
     assign_sector_quarters(field, layout, memory);

@@ -70,6 +70,7 @@ struct Separatrices {
     int32_t t_junctions = 0;
     int32_t withdrawn = 0;               // lines that ended withdrawn
     int32_t narrow_snaps = 0;            // narrow blocks closed: lines snapped onto a singular point
+    int32_t unpinched = 0;               // singular points moved out of sharp wedges (layout/unpinch.hpp)
 };
 
 // Traces every separatrix of the field (the stage's data in field/cross_field.hpp). All fronts
