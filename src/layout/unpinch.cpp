@@ -11,12 +11,16 @@ namespace crossblock {
 namespace {
 
 constexpr double kClear = 0.1;       // target sizes: the least landing length, twice the contract's shortest edge
-constexpr double kSlideStep = 0.05;  // target sizes: the step of a straight slide
-constexpr double kMaxSlide = 4.0;    // target sizes: how far along the third separatrix a point may go
+constexpr double kSharp = kPi / 4;   // a wedge under this has n_c = 1 by Eq. 10's floor (docs/layout.md)
+constexpr double kSlideStep = 0.05;  // target sizes: the step of the slide
+constexpr double kMaxSlide = 4.0;    // target sizes: how far from where the field put it a point may go
+constexpr double kEnds = 1e-9;       // of an edge: how far past its ends a ray still meets it
+constexpr double kLandingTurn = 95 * kPi / 180;  // from the bisector: the new landings cross the wedge
+                                                // nearly square, just enough past it that the kite stays convex
 
-double metric_length(const Metric& metric, const std::pmr::vector<Vec2>& p, std::size_t end) {
+double metric_length(const Metric& metric, const std::pmr::vector<Vec2>& p) {
     double s = 0;
-    for (std::size_t i = 1; i < end; ++i) s += metric.length(p[i - 1], p[i]);
+    for (std::size_t i = 1; i < p.size(); ++i) s += metric.length(p[i - 1], p[i]);
     return s;
 }
 
@@ -25,6 +29,8 @@ double euclidean_length(const std::pmr::vector<Vec2>& p) {
     for (std::size_t i = 1; i < p.size(); ++i) s += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
     return s;
 }
+
+Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 struct Hit {
     int32_t edge = -1;
@@ -44,8 +50,10 @@ Hit cast_onto_curves(const TriMesh& mesh, const MeshEdges& edges, Vec2 p, Vec2 d
         const double den = cross(d, ab);
         if (den == 0) continue;
         const double t = cross(ap, ab) / den, u = cross(ap, d) / den;
-        if (!(t > 0) || u < 0 || u > 1 || t >= best.t) continue;
-        best = Hit{e, u, a + u * ab, t};
+        // A ray through a mesh vertex meets both its edges a rounding error outside them.
+        if (!(t > 0) || u < -kEnds || u > 1 + kEnds || t >= best.t) continue;
+        const double on = std::fmin(1.0, std::fmax(0.0, u));
+        best = Hit{e, on, a + on * ab, t};
     }
     return best;
 }
@@ -81,43 +89,31 @@ bool disturbs_others(const Separatrices& s, std::size_t first, std::size_t third
     return false;
 }
 
-Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+// The sharp corner whose wedge holds p, nearest first: a field corner with n_c = 1 and an
+// angle under kSharp, p within its angle and kMaxSlide sizes of its tip. -1 if none.
+int32_t wedge_holding(const TriMesh& mesh, const CrossField& field, const Metric& metric, Vec2 p) {
+    int32_t best = -1;
+    double best_distance = kMaxSlide;
+    for (std::size_t c = 0; c < field.corners.size(); ++c) {
+        const FieldCorner& fc = field.corners[c];
+        if (fc.n != 1 || !(fc.angle < kSharp)) continue;
+        const Vec2 tip = mesh.vertices[std::size_t(fc.vertex)], d = p - tip;
+        const double off = std::remainder(std::atan2(d.y, d.x) - (fc.start + 0.5 * fc.angle), 2 * kPi);
+        const double distance = metric.length(tip, p);
+        if (std::fabs(off) < 0.5 * fc.angle && distance < best_distance) {
+            best = int32_t(c);
+            best_distance = distance;
+        }
+    }
+    return best;
+}
 
-// Where the point could go: the points of its third separatrix in order (keep: the index of
-// the point, which becomes the line's first), or, where that line was withdrawn (a spike's axis
-// meets its sides at a shallow angle), points along `away`, the bisector of the wedge the
-// landings leave free.
+// A new place for the point: on the wedge's bisector, the landings shot from there.
 struct Place {
     Vec2 at;
-    double heading;    // the third line's direction there
-    std::size_t keep;  // 0 on a straight slide
+    Hit landing[2];    // for shorts[0], shorts[1]
+    std::size_t keep;  // the third line goes on from its point keep (0 when it is withdrawn)
 };
-
-template <class Visit>
-void for_each_place(const TriMesh& mesh, const MeshEdges& edges, const Metric& metric, const Separatrix& third,
-                    Vec2 away, Visit visit) {
-    const std::pmr::vector<Vec2>& pts = third.points;
-    if (third.end != SeparatrixEnd::withdrawn) {
-        const double limit = std::fmin(0.5 * metric_length(metric, pts, pts.size()), kMaxSlide);
-        double along = 0;
-        for (std::size_t j = 1; j + 1 < pts.size(); ++j) {
-            along += metric.length(pts[j - 1], pts[j]);
-            if (along > limit) return;
-            const Vec2 ahead = pts[j + 1] - pts[j];
-            if (visit(Place{pts[j], std::atan2(ahead.y, ahead.x), j})) return;
-        }
-        return;
-    }
-    const Vec2 start = pts.front(), u = away;
-    const Hit wall = cast_onto_curves(mesh, edges, start, u);
-    if (wall.edge < 0) return;
-    const double step = kSlideStep * metric.size_at(start);
-    for (double t = step; t < 0.5 * wall.t; t += step) {
-        const Vec2 p = start + t * u;
-        if (metric.length(start, p) > kMaxSlide) return;
-        if (visit(Place{p, third.direction, 0})) return;
-    }
-}
 
 }  // namespace
 
@@ -138,63 +134,86 @@ int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, cons
         first += count;
         if (count != 3 || field.singularities[std::size_t(head.source_index)].k != -1) continue;
 
-        // Two short landings and a third line.
+        // Two short landings and a third line, in a sharp wedge.
         std::size_t shorts[2] = {0, 0}, third = 0;
         int32_t short_count = 0;
         for (std::size_t i = group; i < group + 3; ++i) {
             const Separatrix& l = lines[i];
-            const bool pinched = l.end == SeparatrixEnd::boundary && metric_length(metric, l.points, l.points.size()) < kClear;
-            if (pinched && short_count < 2) shorts[short_count++] = i;
-            else third = i;
+            if (l.end == SeparatrixEnd::boundary && short_count < 2 && metric_length(metric, l.points) < kClear)
+                shorts[short_count++] = i;
+            else
+                third = i;
         }
         if (short_count != 2) continue;
+        const Vec2 s = head.points.front();
+        const int32_t corner = wedge_holding(mesh, field, metric, s);
+        if (corner < 0) continue;
+        const FieldCorner& fc = field.corners[std::size_t(corner)];
+        const Vec2 tip = mesh.vertices[std::size_t(fc.vertex)];
+        const double bisector = fc.start + 0.5 * fc.angle;
+        const Vec2 b = unit(bisector);
+        const Hit wall = cast_onto_curves(mesh, edges, s, b);
+        if (wall.edge < 0) continue;
 
-        // The first place where both landings, shot again in their directions relative to the
-        // third line, are long enough and land on the curves they landed on.
-        Place chosen{{0, 0}, 0, 0};
-        Hit hits[2];
+        // The first place along the bisector, beyond the point, where the landings (a third of
+        // a turn either side of the bisector, as a symmetric 3-star) are long enough and land on
+        // the curves they landed on, each on its side of the bisector.
+        const Separatrix& g = lines[third];
+        const double from = dot(s - tip, b), step = kSlideStep * metric.size_at(s);
+        Place chosen{{0, 0}, {}, 0};
         bool found = false;
-        const Vec2 away = -1.0 * (unit(lines[shorts[0]].direction) + unit(lines[shorts[1]].direction));
-        const double away_length = std::hypot(away.x, away.y);
-        if (!(away_length > 0)) continue;
-        for_each_place(mesh, edges, metric, lines[third], (1 / away_length) * away, [&](const Place& place) {
-            for (int32_t k = 0; k < 2; ++k) {
-                const Separatrix& s = lines[shorts[k]];
-                hits[k] = cast_onto_curves(mesh, edges, place.at, unit(place.heading + s.direction - lines[third].direction));
-                if (hits[k].edge < 0 || edges.edge_tags[std::size_t(hits[k].edge)] != edges.edge_tags[std::size_t(s.end_ref)] ||
-                    metric.length(place.at, hits[k].at) < kClear)
-                    return false;
+        for (double t = from + step; t < from + 0.5 * wall.t && !found; t += step) {
+            const Vec2 p = tip + t * b;
+            if (metric.length(s, p) > kMaxSlide) break;
+            Place place{p, {}, 0};
+            bool clear = true;
+            for (int32_t k = 0; k < 2 && clear; ++k) {
+                const Separatrix& l = lines[shorts[k]];
+                const bool left = cross(b, l.points.back() - tip) > 0;
+                const Hit h = cast_onto_curves(mesh, edges, p, unit(bisector + (left ? kLandingTurn : -kLandingTurn)));
+                clear = h.edge >= 0 && edges.edge_tags[std::size_t(h.edge)] == edges.edge_tags[std::size_t(l.end_ref)] &&
+                        metric.length(p, h.at) >= kClear;
+                place.landing[k] = h;
+            }
+            if (!clear) continue;
+            if (g.end != SeparatrixEnd::withdrawn) {  // the third line goes on beyond the new place
+                while (place.keep < g.points.size() && dot(g.points[place.keep] - tip, b) <= t) ++place.keep;
+                if (place.keep + 1 >= g.points.size()) break;
             }
             chosen = place;
-            return found = true;
-        });
+            found = true;
+        }
+        if (!found) continue;
         const Vec2 p = chosen.at;
-        if (!found || crosses_others(separatrices, group, p, hits[0].at) ||
-            crosses_others(separatrices, group, p, hits[1].at) ||
+        if (crosses_others(separatrices, group, p, chosen.landing[0].at) ||
+            crosses_others(separatrices, group, p, chosen.landing[1].at) ||
+            (chosen.keep > 0 && crosses_others(separatrices, group, p, g.points[chosen.keep])) ||
             disturbs_others(separatrices, group, third, chosen.keep, head.source_index))
             continue;
 
         for (int32_t k = 0; k < 2; ++k) {
-            Separatrix& s = lines[shorts[k]];
-            const Vec2 d = hits[k].at - p;
-            s.points.clear();
-            s.points.push_back(p);
-            s.points.push_back(hits[k].at);
-            s.direction = std::atan2(d.y, d.x);
-            s.end_ref = hits[k].edge;
-            s.end_param = hits[k].param;
-            s.length = euclidean_length(s.points);
+            Separatrix& l = lines[shorts[k]];
+            const Hit& h = chosen.landing[k];
+            l.points.clear();
+            l.points.push_back(p);
+            l.points.push_back(h.at);
+            l.direction = std::atan2(h.at.y - p.y, h.at.x - p.x);
+            l.end_ref = h.edge;
+            l.end_param = h.param;
+            l.length = euclidean_length(l.points);
         }
-        Separatrix& g = lines[third];
-        if (g.end == SeparatrixEnd::withdrawn) {
-            g.points.assign(1, p);
+        Separatrix& rest = lines[third];
+        if (rest.end == SeparatrixEnd::withdrawn) {
+            rest.points.assign(1, p);
         } else {
-            g.points.erase(g.points.begin(), g.points.begin() + std::ptrdiff_t(chosen.keep));
-            g.length = euclidean_length(g.points);
-            g.direction = chosen.heading;
+            // Points [keep, ...) stay, after the new start: old point j is now j - keep + 1.
+            rest.points.erase(rest.points.begin(), rest.points.begin() + std::ptrdiff_t(chosen.keep - 1));
+            rest.points.front() = p;
+            rest.length = euclidean_length(rest.points);
+            rest.direction = std::atan2(rest.points[1].y - p.y, rest.points[1].x - p.x);
             for (Separatrix& l : lines)
                 if (l.end == SeparatrixEnd::t_junction && std::size_t(l.end_ref) == third)
-                    l.end_segment -= int32_t(chosen.keep);
+                    l.end_segment -= int32_t(chosen.keep) - 1;
         }
         ++moved;
     }

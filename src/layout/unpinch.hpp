@@ -13,15 +13,15 @@ namespace crossblock {
 // point on the wedge's bisector a fraction of a cell from the tip. Two of its three separatrices
 // land on the wedge's sides after a few hundredths of a cell: arcs no division number can mesh
 // (n = 1 is a sliver, n = 0 merges the point into the side and leaves a flat block corner).
-// The kite the point makes with the tip is the right shape, only too small. So such a point
-// slides away from the tip, along its third separatrix (or, where that one was withdrawn, as a
-// spike's axis meets the sides at a shallow angle, straight along the bisector of the two
-// landings' free side), to the first place where the two landings, shot again in their first
-// directions relative to the third line, are both at least kClear target sizes long and land
-// on the curves they landed on; the landings become those straight segments and the third
-// line starts there. A point is left alone if no place within half of its third line (or of
-// the straight way to a wall) and kMaxSlide sizes will do, if a new landing would cross
-// another separatrix, or if a separatrix stops on the point or on a part that changes.
+// The kite the point makes with the tip is the right block, only too small. So such a point
+// slides away from the tip along the corner's bisector, to the first place where two landings
+// shot from there (kLandingTurn either side of the bisector: nearly square across the wedge)
+// are both at least kClear target sizes long and land on the curves the old ones landed on,
+// each on its side. The landings become those straight segments; the third line starts there
+// and joins its old path where that passes the new place (a withdrawn one stays withdrawn).
+// A point is left alone if no place within kMaxSlide sizes and half the way to the wall ahead
+// will do, if a new segment would cross another separatrix, or if a separatrix stops on the
+// point, on a landing or on the part of the third line that goes.
 // Returns how many points moved; each one's separatrices start at its new place.
 int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, const Metric& metric,
                               Separatrices& separatrices);
