@@ -399,10 +399,12 @@ cb_status cb_geometry_feature_name(const cb_geometry* g, int32_t feature, const 
  *     vertices = 2 pi chi (chi = V - E + F), holds to rounding.
  * The weld tolerance and the feature angle are settings of the context, not of cb_options,
  * because cleaning (and refusing) happens when the surface is loaded, before any options.
- * A surface runs to the field stage in this version: its triangulation is its own cleaned
- * triangles (remeshing is not implemented yet) and the field's singularities have x, y, z.
- * cb_decompose with options->until after CB_STAGE_FIELD gives CB_ERR_NOT_IMPLEMENTED (the
- * message names the stage), and so do cb_result_svg, cb_result_msh and cb_geometry_write. The
+ * A surface runs to the divisions stage in this version: its triangulation is its own cleaned
+ * triangles (remeshing is not implemented yet), the field's singularities have x, y, z, the
+ * separatrices are traced on the surface and its blocks are the faces they cut, and the
+ * divisions' targets are lengths along the arcs in space over the target size.
+ * cb_decompose with options->until after CB_STAGE_DIVISIONS gives CB_ERR_NOT_IMPLEMENTED (the
+ * message names the mesh stage), and so do cb_result_svg, cb_result_msh and cb_geometry_write. The
  * planar views cb_geometry_loop, cb_geometry_feature and cb_geometry_corner are CB_ERR_USAGE
  * on a surface; cb_geometry_counts gives its loops, features and corners (0 metric samples),
  * cb_geometry_measures its area and target size (by default the bounding box's diagonal / 20,
@@ -627,13 +629,15 @@ cb_status cb_result_crosses(const cb_result* r, const double** theta, const doub
  *     or another trace, or gave way to a narrow-block snap; the report's
  *     layout.separatrices leaves those out), and how many stop on another (T-junctions:
  *     partial contiguity, paper Fig. 20).
- *   layout_node i: its kind (CB_NODE_*), where it is (z = 0 in the plane), and ref as the
- *     kind says.
+ *   layout_node i: its kind (CB_NODE_*), where it is (z = 0 in the plane; on a triangulated
+ *     surface the point on it in space), and ref as the kind says.
  *   layout_arc i: its kind (CB_ARC_*), ref (loop, feature or separatrix index), its end
  *     nodes, and its polyline: n_points x 2 doubles from node `from` to node `to`. No node
- *     lies inside an arc.
+ *     lies inside an arc. On a triangulated surface the polyline is in space and xy must be
+ *     NULL (CB_ERR_NOT_IMPLEMENTED otherwise: a 3-D accessor is not written yet).
  *   block i: its four corner nodes, counter-clockwise, and its area. Side s (0..3) runs
- *     from corners[s] to corners[(s + 1) % 4].
+ *     from corners[s] to corners[(s + 1) % 4]. On a surface the area is that of the block's
+ *     boundary seen along its mean normal, not of the curved surface inside.
  *   block_side: the arcs along side s of a block, in order: n_arcs >= 1 entries, each
  *     2 * arc, or 2 * arc + 1 when the side runs the arc from `to` to `from`. The side's
  *     nodes are the first entry's start and every entry's end. Those strictly inside the

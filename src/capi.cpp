@@ -1078,13 +1078,13 @@ cb_status cb_decompose(cb_context* ctx, cb_geometry* g, const cb_options* option
         if (!d.validated) validate_domain(d);
         if (!progress(o, CB_STAGE_GEOMETRY, 1.0))
             throw Failure(Status::cancelled, {}, "cancelled by the progress callback after geometry");
-        // Never a silent skip: a surface runs triangulate (its own triangles) and field; the
-        // stages after field are not written for surfaces yet (issue 18).
-        if (d.is_surface() && o.until > CB_STAGE_FIELD)
+        // Never a silent skip: a surface runs triangulate (its own triangles), field, layout
+        // and divisions; the mesh stage is not written for surfaces yet (issue 19).
+        if (d.is_surface() && o.until > CB_STAGE_DIVISIONS)
             fail(Status::not_implemented, {},
                  "%.200s: error: the %s stage on a triangulated surface is not implemented yet: a triangulated "
-                 "surface runs to the field stage only (until = CB_STAGE_FIELD, crossblock --until field)",
-                 d.name.c_str(), "layout");
+                 "surface runs to the divisions stage only (until = CB_STAGE_DIVISIONS, crossblock --until divisions)",
+                 d.name.c_str(), "mesh");
         void* p = ctx->arena.allocate(sizeof(cb_result), alignof(cb_result));
         cb_result* run = new (p) cb_result;
         run->ctx = ctx;
@@ -1369,9 +1369,10 @@ cb_status cb_result_layout_node(const cb_result* r, int32_t i, int32_t* kind, do
     clear_error(r->ctx);
     const LayoutNode& n = l->nodes[std::size_t(i)];
     if (kind) *kind = int32_t(n.kind);
-    if (x) *x = n.at.x;
-    if (y) *y = n.at.y;
-    if (z) *z = 0;  // a planar domain
+    const bool space = l->on_surface();
+    if (x) *x = space ? n.space_at.x : n.at.x;
+    if (y) *y = space ? n.space_at.y : n.at.y;
+    if (z) *z = space ? n.space_at.z : 0;  // 0: a planar domain
     if (ref) *ref = n.ref;
     return CB_OK;
 }
@@ -1383,6 +1384,13 @@ cb_status cb_result_layout_arc(const cb_result* r, int32_t i, int32_t* kind, int
     if (!l) return s;
     if (i < 0 || std::size_t(i) >= l->arcs.size())
         return index_error(r, "cb_result_layout_arc", i, l->arcs.size(), "arcs", "layout");
+    if (xy && l->on_surface()) {
+        // The points are in space there; this accessor gives pairs.
+        *xy = nullptr;
+        return set_error(r->ctx, Status::not_implemented, {},
+                         "cb_result_layout_arc: the points of an arc on a triangulated surface are in space, and "
+                         "an accessor with x, y, z is not implemented yet (pass xy = NULL for the rest)");
+    }
     clear_error(r->ctx);
     const LayoutArc& a = l->arcs[std::size_t(i)];
     if (kind) *kind = int32_t(a.kind);

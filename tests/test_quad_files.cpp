@@ -520,7 +520,7 @@ struct SquareGrid {
         REQUIRE_MESSAGE(read.ok, read.message);
         const Vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
         for (int32_t s = 0; s < 4; ++s) {
-            layout.nodes.push_back({corners[s], crossblock::NodeKind::corner, s});
+            layout.nodes.push_back({corners[s], crossblock::NodeKind::corner, s, {}, {}});
             layout.points.push_back(corners[s]);
             layout.points.push_back(corners[(s + 1) % 4]);
             layout.arcs.push_back({s, (s + 1) % 4, ArcKind::boundary, 0, 2 * s, 2});

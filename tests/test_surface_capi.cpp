@@ -240,12 +240,12 @@ TEST_CASE("capi surface: the geometry stage runs and reports; the later stages s
 
     cb_options o;
     cb_options_init(&o, sizeof o);
-    for (int32_t until : {CB_STAGE_LAYOUT, CB_STAGE_MESH}) {
-        o.until = until;
+    {
+        o.until = CB_STAGE_MESH;
         cb_result* r = reinterpret_cast<cb_result*>(&o);
         CHECK(cb_decompose(ctx, g, &o, &r) == CB_ERR_NOT_IMPLEMENTED);
         CHECK(r == nullptr);
-        CHECK(contains(errmsg(ctx), "geometry: error: the layout stage on a triangulated surface is not implemented yet"));
+        CHECK(contains(errmsg(ctx), "geometry: error: the mesh stage on a triangulated surface is not implemented yet"));
     }
     o.until = CB_STAGE_GEOMETRY;
     cb_result* r = nullptr;

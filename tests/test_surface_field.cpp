@@ -186,7 +186,7 @@ TEST_CASE("surface field: a closed surface without features is refused as not im
     }
 }
 
-TEST_CASE("surface field: through the C API to the field stage, singular points in space; later stages refused") {
+TEST_CASE("surface field: through the C API to the field stage, singular points in space; the mesh stage refused") {
     const analytic::Surface s = analytic::hemisphere(6);
     std::vector<double> xyz;
     for (const auto& p : s.points) xyz.insert(xyz.end(), p.begin(), p.end());
@@ -222,10 +222,10 @@ TEST_CASE("surface field: through the C API to the field stage, singular points 
     CHECK(points == 4);
     const char* vtk = nullptr;
     CHECK(cb_result_vtk(r, &vtk, nullptr) == CB_OK);
-    o.until = CB_STAGE_LAYOUT;
+    o.until = CB_STAGE_MESH;
     cb_result* later = nullptr;
     CHECK(cb_decompose(ctx, g, &o, &later) == CB_ERR_NOT_IMPLEMENTED);
-    CHECK(std::string(cb_context_errmsg(ctx)).find("the layout stage on a triangulated surface is not implemented yet") !=
+    CHECK(std::string(cb_context_errmsg(ctx)).find("the mesh stage on a triangulated surface is not implemented yet") !=
           std::string::npos);
     cb_context_destroy(ctx);
 }

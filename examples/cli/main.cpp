@@ -21,7 +21,7 @@ constexpr int kExitOk = 0, kExitUsage = 1, kExitBadInput = 2, kExitStage = 3, kE
 const char kUsage[] =
     "usage: crossblock [options] INPUT\n"
     "  INPUT                 .cbg (crossblock format v1), .poly (Triangle), or a triangulated\n"
-    "                        surface: .obj .off .ply .stl .msh (to the field stage for now)\n"
+    "                        surface: .obj .off .ply .stl .msh (to the divisions stage for now)\n"
     "  -o DIR                output folder (default .), files named after INPUT\n"
     "  --size H              target size, overrides the input's\n"
     "  --w1 W  --w2 W        weights of the size gradient and anisotropy terms (Eq. 14)\n"

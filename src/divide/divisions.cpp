@@ -12,6 +12,18 @@ namespace crossblock {
 double arc_target(const Layout& layout, int32_t arc, const Metric& metric) {
     const LayoutArc& a = layout.arcs[std::size_t(arc)];
     double sum = 0;
+    if (layout.on_surface()) {
+        // Along the arc on the surface, in space (design §9). A surface takes no metric
+        // samples, grades or layers (geometry/surface.hpp): its size is uniform.
+        if (!metric.uniform())
+            fail(Status::not_implemented, {}, "divisions: a non-uniform size on a surface is not implemented yet");
+        for (int32_t i = a.first; i + 1 < a.first + a.count; ++i) {
+            const Vec3 &p = layout.space_points[std::size_t(i)], &q = layout.space_points[std::size_t(i + 1)];
+            const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+            sum += std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        return sum / metric.uniform_size();
+    }
     for (int32_t i = a.first; i + 1 < a.first + a.count; ++i)
         sum += metric.length(layout.points[std::size_t(i)], layout.points[std::size_t(i + 1)]);
     return sum;

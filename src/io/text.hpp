@@ -39,4 +39,14 @@ inline void append_planar_point(std::pmr::string& out, double x, double y) {
     out += " 0\n";
 }
 
+// "x y z\n": a point in space.
+inline void append_space_point(std::pmr::string& out, double x, double y, double z) {
+    append_number(out, x);
+    out += ' ';
+    append_number(out, y);
+    out += ' ';
+    append_number(out, z);
+    out += '\n';
+}
+
 }  // namespace crossblock

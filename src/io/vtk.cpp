@@ -139,13 +139,25 @@ void write_layout_vtk(const Domain& d, const Layout& l, const Divisions* divisio
     out += "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
     append_integer(out, n_points + lone);
     out += " double\n";
+    // On a surface the arcs and nodes in space, on it.
     for (const LayoutArc& a : l.arcs)
         for (int32_t k = 0; k < a.count; ++k) {
-            Vec2 p = l.points[std::size_t(a.first + k)];
+            const std::size_t i = std::size_t(a.first + k);
+            if (l.on_surface()) {
+                append_space_point(out, l.space_points[i].x, l.space_points[i].y, l.space_points[i].z);
+                continue;
+            }
+            Vec2 p = l.points[i];
             append_planar_point(out, p.x, p.y);
         }
-    for (std::size_t i = 0; i < l.nodes.size(); ++i)
-        if (node_point[i] >= n_points) append_planar_point(out, l.nodes[i].at.x, l.nodes[i].at.y);
+    for (std::size_t i = 0; i < l.nodes.size(); ++i) {
+        if (node_point[i] < n_points) continue;
+        const LayoutNode& n = l.nodes[i];
+        if (l.on_surface())
+            append_space_point(out, n.space_at.x, n.space_at.y, n.space_at.z);
+        else
+            append_planar_point(out, n.at.x, n.at.y);
+    }
 
     out += "CELLS ";
     append_integer(out, arcs + nodes);

@@ -2,19 +2,28 @@
 #include "layout/arc_graph.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "core/failure.hpp"
+#include "geometry/closest_point.hpp"
+#include "geometry/surface.hpp"
 
 namespace crossblock {
 
 namespace {
 
+// Points are in space throughout: a planar domain is the surface z = 0 (design §9), and its
+// layout points are the (x, y) of these, bit for bit.
 struct Station {
-    Vec2 at;
+    Vec3 at;
     int32_t node;
+    int32_t vertex = -1;  // the mesh vertex it is, if any
 };
+
+inline bool operator==(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 // A point where another separatrix stops on separatrix `line`: (segment, param), param in
 // [0, 1); param 0 is the segment's first point.
@@ -31,7 +40,16 @@ struct EdgeLanding {
     int32_t node;
 };
 
-Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + t * (b - a); }
+Vec3 lerp(const Vec3& a, const Vec3& b, double t) {
+    return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+}
+
+// Separatrix l's path: in the plane its points at z = 0, on a surface its points in space.
+int32_t path_size(const Separatrix& l) { return int32_t(l.space_points.empty() ? l.points.size() : l.space_points.size()); }
+Vec3 path_point(const Separatrix& l, std::size_t i) {
+    if (!l.space_points.empty()) return l.space_points[i];
+    return Vec3{l.points[i].x, l.points[i].y, 0};
+}
 
 class GraphBuilder {
 public:
@@ -41,15 +59,17 @@ public:
           by_position_(memory), vertex_node_(std::size_t(mesh.vertex_count()), -1, memory),
           corner_node_(field.corners.size(), -1, memory), start_node_(memory), end_node_(memory),
           start_at_(memory), end_at_(memory), end_state_(memory), cuts_(memory), landings_(memory),
-          stations_(memory), other_(memory), loop_out_(memory) {}
+          stations_(memory), other_(memory), loop_out_(memory) {
+        if (domain.is_surface()) locator_.emplace(*domain.surface, memory);
+    }
 
     void run() {
         const auto& lines = layout_.separatrices.lines;
         const std::size_t n = lines.size();
         start_node_.assign(n, -1);
         end_node_.assign(n, -1);
-        start_at_.assign(n, Vec2{});
-        end_at_.assign(n, Vec2{});
+        start_at_.assign(n, Vec3{});
+        end_at_.assign(n, Vec3{});
         end_state_.assign(n, 0);
         check_lines();
         make_corner_nodes();
@@ -67,8 +87,8 @@ public:
             if (a.param != b.param) return a.param < b.param;
             return a.node < b.node;
         });
-        for (int32_t l = 0; l < int32_t(domain_.loops.size()); ++l) walk_loop(l);
-        for (int32_t f = 0; f < int32_t(domain_.features.size()); ++f) walk_feature(f);
+        for (int32_t l = 0; l < loop_count(); ++l) walk_loop(l);
+        for (int32_t f = 0; f < feature_count(); ++f) walk_feature(f);
         for (std::size_t s = 0; s < n; ++s) separatrix_arcs(int32_t(s));
     }
 
@@ -79,21 +99,50 @@ private:
     const MeshEdges& edges_;
     Layout& layout_;
     std::pmr::memory_resource* memory_;
-    std::pmr::map<std::pair<double, double>, int32_t> by_position_;
+    std::pmr::map<std::array<double, 3>, int32_t> by_position_;
     std::pmr::vector<int32_t> vertex_node_, corner_node_, start_node_, end_node_;
-    std::pmr::vector<Vec2> start_at_, end_at_;
+    std::pmr::vector<Vec3> start_at_, end_at_;
     std::pmr::vector<uint8_t> end_state_;  // 0 unknown, 1 being resolved, 2 known
     std::pmr::vector<Cut> cuts_;
     std::pmr::vector<EdgeLanding> landings_;
     std::pmr::vector<Station> stations_, other_;
     std::pmr::vector<int32_t> loop_out_;  // per vertex: the loop edge leaving it, domain on its left
+    // On a surface: the closest points of the surface, for the normal at a layout point.
+    std::optional<SurfaceLocator> locator_;
 
-    int32_t add_node(Vec2 at, NodeKind kind, int32_t ref) {
-        auto key = std::make_pair(at.x, at.y);
+    Vec3 vertex_point(int32_t v) const {
+        if (mesh_.is_surface()) return mesh_.positions[std::size_t(v)];
+        return Vec3{mesh_.vertices[std::size_t(v)].x, mesh_.vertices[std::size_t(v)].y, 0};
+    }
+    // The surface's unit normal at a point on it: at a mesh vertex the vertex's (its frame's,
+    // from all its triangles: at the corner of a cube no one face's normal sees the three
+    // edges apart), elsewhere its closest triangle's (design §9).
+    Vec3 normal_at(const Vec3& at, int32_t vertex) const {
+        if (vertex >= 0) return field_.frames[std::size_t(vertex)].n;
+        return locator_->normal(locator_->closest(at).triangle);
+    }
+
+    int32_t loop_count() const {
+        return domain_.is_surface() ? int32_t(domain_.surface->loops.size()) : int32_t(domain_.loops.size());
+    }
+    int32_t feature_count() const {
+        return domain_.is_surface() ? int32_t(domain_.surface->features.size()) : int32_t(domain_.features.size());
+    }
+
+    int32_t add_node(const Vec3& at, NodeKind kind, int32_t ref, int32_t vertex = -1) {
+        const std::array<double, 3> key{at.x, at.y, at.z};
         auto it = by_position_.find(key);
         if (it != by_position_.end()) return it->second;
         int32_t index = int32_t(layout_.nodes.size());
-        layout_.nodes.push_back(LayoutNode{at, kind, ref});
+        LayoutNode node;
+        node.at = Vec2{at.x, at.y};
+        node.kind = kind;
+        node.ref = ref;
+        if (locator_) {
+            node.space_at = at;
+            node.normal = normal_at(at, vertex);
+        }
+        layout_.nodes.push_back(node);
         by_position_.emplace(key, index);
         return index;
     }
@@ -104,7 +153,7 @@ private:
     void check_lines() const {
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
-            const int32_t n = int32_t(l.points.size());
+            const int32_t n = path_size(l);
             if (l.end == SeparatrixEnd::withdrawn) continue;
             if (n < 2) fail(Status::stage, {}, "layout: separatrix %d has %d points", s, n);
             if (l.source == SeparatrixSource::corner &&
@@ -135,7 +184,7 @@ private:
                 break;
             case SeparatrixEnd::t_junction:
                 if (l.end_ref < 0 || l.end_ref >= line_count() || l.end_ref == s || l.end_segment < 0 ||
-                    l.end_segment + 1 >= int32_t(line(l.end_ref).points.size()))
+                    l.end_segment + 1 >= path_size(line(l.end_ref)))
                     fail(Status::stage, {}, "layout: separatrix %d stops on segment %d of separatrix %d, which does not exist",
                          s, l.end_segment, l.end_ref);
                 break;
@@ -152,7 +201,7 @@ private:
     void make_corner_nodes() {
         for (std::size_t c = 0; c < field_.corners.size(); ++c) {
             int32_t v = field_.corners[c].vertex;
-            int32_t node = add_node(mesh_.vertices[std::size_t(v)], NodeKind::corner, int32_t(c));
+            int32_t node = add_node(vertex_point(v), NodeKind::corner, int32_t(c), v);
             corner_node_[c] = node;
             vertex_node_[std::size_t(v)] = node;
         }
@@ -173,17 +222,17 @@ private:
         for (std::size_t k = 0; k < used.size(); ++k) {
             if (!used[k]) continue;
             const Vec3& c = field_.singularities[k].at;
-            node_of[k] = add_node(Vec2{c.x, c.y}, NodeKind::singularity, int32_t(k));
+            node_of[k] = add_node(mesh_.is_surface() ? c : Vec3{c.x, c.y, 0}, NodeKind::singularity, int32_t(k));
         }
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
             if (l.end == SeparatrixEnd::withdrawn) continue;
             if (l.source == SeparatrixSource::singularity)
                 start_node_[std::size_t(s)] = node_of[std::size_t(l.source_index)];
-            start_at_[std::size_t(s)] = layout_.nodes[std::size_t(start_node_[std::size_t(s)])].at;
+            start_at_[std::size_t(s)] = node_point(start_node_[std::size_t(s)]);
             if (l.end == SeparatrixEnd::singularity) {
                 end_node_[std::size_t(s)] = node_of[std::size_t(l.end_ref)];
-                end_at_[std::size_t(s)] = layout_.nodes[std::size_t(end_node_[std::size_t(s)])].at;
+                end_at_[std::size_t(s)] = node_point(end_node_[std::size_t(s)]);
                 end_state_[std::size_t(s)] = 2;
             }
         }
@@ -195,7 +244,7 @@ private:
             if (l.end == SeparatrixEnd::joined) {
                 // Both halves end at one point: the lower index's last point.
                 const Separatrix& first = line(std::min(s, l.end_ref));
-                end_at_[std::size_t(s)] = first.points.back();
+                end_at_[std::size_t(s)] = path_point(first, std::size_t(path_size(first) - 1));
                 end_state_[std::size_t(s)] = 2;
                 continue;
             }
@@ -205,28 +254,33 @@ private:
             int32_t node;
             if (l.end_param <= 0 || l.end_param >= 1) {
                 int32_t v = l.end_param <= 0 ? a : b;
-                node = add_node(mesh_.vertices[std::size_t(v)], NodeKind::landing, s);
+                node = add_node(vertex_point(v), NodeKind::landing, s, v);
                 vertex_node_[std::size_t(v)] = node;
             } else {
-                node = add_node(lerp(mesh_.vertices[std::size_t(a)], mesh_.vertices[std::size_t(b)], l.end_param),
+                node = add_node(lerp(vertex_point(a), vertex_point(b), l.end_param),
                                 NodeKind::landing, s);
                 landings_.push_back(EdgeLanding{int32_t(e), l.end_param, node});
             }
             end_node_[std::size_t(s)] = node;
-            end_at_[std::size_t(s)] = layout_.nodes[std::size_t(node)].at;
+            end_at_[std::size_t(s)] = node_point(node);
             end_state_[std::size_t(s)] = 2;
         }
     }
 
+    Vec3 node_point(int32_t node) const {
+        const LayoutNode& n = layout_.nodes[std::size_t(node)];
+        return locator_ ? n.space_at : Vec3{n.at.x, n.at.y, 0};
+    }
+
     // Point i of separatrix s, its ends moved onto their nodes.
-    Vec2 point(int32_t s, int32_t i) {
+    Vec3 point(int32_t s, int32_t i) {
         const Separatrix& l = line(s);
         if (i == 0) return start_at_[std::size_t(s)];
-        if (i + 1 == int32_t(l.points.size())) {
+        if (i + 1 == path_size(l)) {
             resolve_end(s);
             return end_at_[std::size_t(s)];
         }
-        return l.points[std::size_t(i)];
+        return path_point(l, std::size_t(i));
     }
 
     // A T-junction's node lies on its target, whose own end may be a T-junction: resolved
@@ -245,20 +299,20 @@ private:
         double t = l.end_param;
         if (t >= 1) ++segment, t = 0;
         if (t <= 0) t = 0;
-        Vec2 at = t == 0 ? point(l.end_ref, segment) : lerp(point(l.end_ref, segment), point(l.end_ref, segment + 1), t);
+        Vec3 at = t == 0 ? point(l.end_ref, segment) : lerp(point(l.end_ref, segment), point(l.end_ref, segment + 1), t);
         int32_t node = add_node(at, NodeKind::t_junction, s);
         cuts_.push_back(Cut{l.end_ref, segment, t, node});
         end_node_[std::size_t(s)] = node;
-        end_at_[std::size_t(s)] = layout_.nodes[std::size_t(node)].at;
+        end_at_[std::size_t(s)] = node_point(node);
         end_state_[std::size_t(s)] = 2;
     }
 
-    static void push(std::pmr::vector<Station>& s, Vec2 at, int32_t node) {
+    static void push(std::pmr::vector<Station>& s, const Vec3& at, int32_t node, int32_t vertex = -1) {
         if (!s.empty() && s.back().at == at) {
             if (s.back().node < 0) s.back().node = node;
             return;
         }
-        s.push_back(Station{at, node});
+        s.push_back(Station{at, node, vertex});
     }
 
     // One arc between each two consecutive stations that are nodes; the first and last are.
@@ -273,7 +327,14 @@ private:
             arc.ref = ref;
             arc.first = int32_t(layout_.points.size());
             arc.count = int32_t(i - begin + 1);
-            for (std::size_t k = begin; k <= i; ++k) layout_.points.push_back(s[k].at);
+            for (std::size_t k = begin; k <= i; ++k) {
+                layout_.points.push_back(Vec2{s[k].at.x, s[k].at.y});
+                if (!locator_) continue;
+                layout_.space_points.push_back(s[k].at);
+                // A node's point has the node's normal, so every arc at it agrees.
+                layout_.point_normals.push_back(s[k].node >= 0 ? layout_.nodes[std::size_t(s[k].node)].normal
+                                                               : normal_at(s[k].at, s[k].vertex));
+            }
             layout_.arcs.push_back(arc);
             begin = i;
         }
@@ -286,11 +347,11 @@ private:
         auto hi = lo;
         while (hi != landings_.end() && hi->edge == e) ++hi;
         if (from == edges_.edge_vertices[2 * std::size_t(e)]) {
-            for (auto it = lo; it != hi; ++it) push(s, layout_.nodes[std::size_t(it->node)].at, it->node);
+            for (auto it = lo; it != hi; ++it) push(s, node_point(it->node), it->node);
         } else {
             for (auto it = hi; it != lo;) {
                 --it;
-                push(s, layout_.nodes[std::size_t(it->node)].at, it->node);
+                push(s, node_point(it->node), it->node);
             }
         }
     }
@@ -308,16 +369,14 @@ private:
         }
         const std::pmr::vector<int32_t>& out = loop_out_;
         const int32_t edge_total = edges_.edge_count();
-        std::size_t k = 0;
-        for (int32_t l = 0; l < loop; ++l) k += domain_.loops[std::size_t(l)].points.size();
-        const int32_t start = mesh_.input_vertices[k];
+        const int32_t start = loop_start(loop);
         stations_.clear();
         int32_t v = start;
         for (int32_t step = 0;; ++step) {
             if (step > edge_total || out[std::size_t(v)] < 0 ||
                 edges_.edge_tags[std::size_t(out[std::size_t(v)])] != loop_tag(loop))
                 fail(Status::internal, {}, "layout: loop %d is not a closed chain of mesh edges", loop);
-            push(stations_, mesh_.vertices[std::size_t(v)], vertex_node_[std::size_t(v)]);
+            push(stations_, vertex_point(v), vertex_node_[std::size_t(v)], v);
             int32_t e = out[std::size_t(v)];
             push_edge_landings(stations_, e, v);
             int32_t a = edges_.edge_vertices[2 * std::size_t(e)], b = edges_.edge_vertices[2 * std::size_t(e) + 1];
@@ -338,13 +397,12 @@ private:
 
     void walk_feature(int32_t feature) {
         const int32_t tag = feature_tag(feature);
-        const Feature& fe = domain_.features[std::size_t(feature)];
-        const int32_t start = mesh_.input_vertices[std::size_t(feature_offset(feature))];
-        const int32_t last = mesh_.input_vertices[std::size_t(feature_offset(feature)) + fe.points.size() - 1];
+        int32_t start = -1, last = -1;
+        feature_ends(feature, start, last);
         // Feature edges round each vertex, found by scanning: features are short next to the mesh.
         stations_.clear();
         int32_t v = start, previous = -1;
-        push(stations_, mesh_.vertices[std::size_t(v)], vertex_node_[std::size_t(v)]);
+        push(stations_, vertex_point(v), vertex_node_[std::size_t(v)], v);
         for (int32_t step = 0; v != last; ++step) {
             if (step > edges_.edge_count())
                 fail(Status::internal, {}, "layout: feature %d is not a chain of mesh edges", feature);
@@ -366,11 +424,35 @@ private:
                     b = edges_.edge_vertices[2 * std::size_t(next_edge) + 1];
             v = v == a ? b : a;
             previous = next_edge;
-            push(stations_, mesh_.vertices[std::size_t(v)], vertex_node_[std::size_t(v)]);
+            push(stations_, vertex_point(v), vertex_node_[std::size_t(v)], v);
         }
         if (stations_.front().node < 0 || stations_.back().node < 0)
             fail(Status::stage, {}, "layout: an end of feature %d is not a field corner", feature);
         emit(stations_, ArcKind::feature, feature);
+    }
+
+    // The mesh vertex loop `loop` starts from: its first input point, or on a surface its
+    // first vertex.
+    int32_t loop_start(int32_t loop) const {
+        if (domain_.is_surface()) return domain_.surface->loops[std::size_t(loop)].vertices[0];
+        std::size_t k = 0;
+        for (int32_t l = 0; l < loop; ++l) k += domain_.loops[std::size_t(l)].points.size();
+        return mesh_.input_vertices[k];
+    }
+
+    void feature_ends(int32_t feature, int32_t& start, int32_t& last) const {
+        if (domain_.is_surface()) {
+            const SurfaceFeature& fe = domain_.surface->features[std::size_t(feature)];
+            if (fe.closed)
+                fail(Status::not_implemented, {},
+                     "layout: feature %d is closed: a closed feature on a surface is not implemented yet", feature);
+            start = fe.vertices.front();
+            last = fe.vertices.back();
+            return;
+        }
+        const Feature& fe = domain_.features[std::size_t(feature)];
+        start = mesh_.input_vertices[std::size_t(feature_offset(feature))];
+        last = mesh_.input_vertices[std::size_t(feature_offset(feature)) + fe.points.size() - 1];
     }
 
     int32_t feature_offset(int32_t f) const {
@@ -383,7 +465,7 @@ private:
     // Stations along separatrix s: its points, the T-junctions on it between them.
     void line_stations(int32_t s, std::pmr::vector<Station>& out) {
         out.clear();
-        const int32_t n = int32_t(line(s).points.size());
+        const int32_t n = path_size(line(s));
         auto ci = std::lower_bound(cuts_.begin(), cuts_.end(), s, [](const Cut& c, int32_t l) { return c.line < l; });
         auto attach = [&](int32_t node) {
             if (out.back().node < 0) out.back().node = node;
@@ -394,7 +476,7 @@ private:
                 if (ci->param == 0)
                     attach(ci->node);
                 else
-                    push(out, layout_.nodes[std::size_t(ci->node)].at, ci->node);
+                    push(out, node_point(ci->node), ci->node);
             }
             push(out, point(s, i + 1), i + 2 == n ? end_node_[std::size_t(s)] : -1);
         }
@@ -408,7 +490,7 @@ private:
         line_stations(s, stations_);
         if (l.end == SeparatrixEnd::joined) {
             line_stations(l.end_ref, other_);
-            for (std::size_t i = other_.size(); i-- > 0;) push(stations_, other_[i].at, other_[i].node);
+            for (std::size_t i = other_.size(); i-- > 0;) push(stations_, other_[i].at, other_[i].node, other_[i].vertex);
         }
         emit(stations_, ArcKind::interior, s);
     }

@@ -43,6 +43,15 @@ void require_valid_blocks(const Domain& domain, const Layout& layout, const Face
     int32_t index = 0;
     for (int32_t c = 0; c < faces.cycle_count(); ++c) {
         if (!faces.inside[std::size_t(c)]) continue;
+        if (!faces.valid_block(c) && layout.on_surface()) {
+            // A point of its boundary in space: the first node round it.
+            const Vec3 p = layout.nodes[std::size_t(half_edge_origin(layout, faces.at(c, 0)))].space_at;
+            int32_t holes = faces.holes[std::size_t(c)];
+            fail(Status::stage, {},
+                 "layout: block %d is not a quad: %d corners, %d other turns%s, a corner of it at (%.9g, %.9g, %.9g)",
+                 index, faces.corners[std::size_t(c)], faces.bad_turns[std::size_t(c)],
+                 holes > 0 ? ", not simply connected (a hole inside)" : "", p.x, p.y, p.z);
+        }
         if (!faces.valid_block(c)) {
             Vec2 p = point_inside(layout, &faces.cycle[std::size_t(faces.cycle_start[std::size_t(c)])], faces.size(c),
                                   memory);
@@ -55,6 +64,9 @@ void require_valid_blocks(const Domain& domain, const Layout& layout, const Face
         total += faces.area[std::size_t(c)];
         ++index;
     }
+    // On a surface a block's area is that of its boundary seen along its mean normal, not of
+    // the surface inside: no sum to compare with the surface's area.
+    if (layout.on_surface()) return;
     if (!(std::fabs(total - domain.area) <= area_tolerance(domain)))
         fail(Status::stage, {}, "layout: the %d blocks cover an area of %.17g, the domain's is %.17g", index, total,
              domain.area);

@@ -22,7 +22,7 @@ Layout build_layout(const Domain& domain, const TriMesh& mesh, const CrossField&
     layout.separatrices.narrow_snaps = separatrices.narrow_snaps;
 
     build_arc_graph(domain, mesh, field, layout, memory);
-    assign_sector_quarters(field, layout, memory);
+    assign_sector_quarters(mesh, field, layout, memory);
     // Faces that are no blocks: first arcs whose going brings them nearer four corners, then
     // corners moved between them.
     {

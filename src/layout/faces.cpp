@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "geometry/vec3_math.hpp"
+#include "layout/layout_geometry.hpp"
 
 namespace crossblock {
 
@@ -15,20 +17,61 @@ Vec2 arc_point(const Layout& layout, int32_t arc, int32_t i) {
     return layout.points[std::size_t(layout.arcs[std::size_t(arc)].first + i)];
 }
 
-// Direction angle from the start of h to its k-th point (k >= 1, clamped to its last).
+// Direction angle from the start of h to its k-th point (k >= 1, clamped to its last); on a
+// surface in the tangent plane of h's origin node.
 double leaving_angle(const Layout& layout, int32_t h, int32_t k) {
     int32_t n = half_edge_point_count(layout, h);
+    if (layout.on_surface()) {
+        const Vec3 d = space::sub(half_edge_space_point(layout, h, std::min(k, n - 1)), half_edge_space_point(layout, h, 0));
+        return tangent_angle(layout.nodes[std::size_t(half_edge_origin(layout, h))].normal, d);
+    }
     Vec2 d = half_edge_point(layout, h, std::min(k, n - 1)) - half_edge_point(layout, h, 0);
     return std::atan2(d.y, d.x);
 }
 
-// Even-odd containment of p in the polyline of a closed half-edge sequence.
-bool cycle_contains(const Layout& layout, const int32_t* halves, int32_t count, Vec2 p) {
+// On a surface: the mean of the normals at a cycle's points, the direction its area is
+// measured along (the cycle's points seen from there, as if flat).
+Vec3 cycle_normal(const Layout& layout, const int32_t* halves, int32_t count) {
+    Vec3 sum{};
+    for (int32_t k = 0; k < count; ++k)
+        for (int32_t i = 0; i + 1 < half_edge_point_count(layout, halves[k]); ++i) {
+            const Vec3 n = half_edge_normal(layout, halves[k], i);
+            sum = Vec3{sum.x + n.x, sum.y + n.y, sum.z + n.z};
+        }
+    return space::unit(sum);
+}
+
+// Point i along h as seen along a cycle's normal on a surface (in a plane across it); the
+// point itself in the plane.
+struct CycleView {
+    const Layout& layout;
+    Vec3 u, v;
+    bool surface;
+    CycleView(const Layout& l, const int32_t* halves, int32_t count) : layout(l), surface(l.on_surface()) {
+        if (!surface) return;
+        const Vec3 n = cycle_normal(l, halves, count);
+        const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+        const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0} : ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+        u = space::unit(space::cross(n, axis));
+        v = space::cross(n, u);
+    }
+    Vec2 at(int32_t h, int32_t i) const {
+        if (!surface) return half_edge_point(layout, h, i);
+        const Vec3 p = half_edge_space_point(layout, h, i);
+        return Vec2{space::dot(p, u), space::dot(p, v)};
+    }
+};
+
+// Even-odd containment of p in the polyline of a closed half-edge sequence (on a surface,
+// both seen along the cycle's normal).
+bool cycle_contains(const Layout& layout, const int32_t* halves, int32_t count, int32_t probe_h) {
+    const CycleView view(layout, halves, count);
+    const Vec2 p = view.at(probe_h, 0);
     bool in = false;
     for (int32_t k = 0; k < count; ++k) {
         int32_t n = half_edge_point_count(layout, halves[k]);
         for (int32_t i = 0; i + 1 < n; ++i) {
-            Vec2 a = half_edge_point(layout, halves[k], i), b = half_edge_point(layout, halves[k], i + 1);
+            Vec2 a = view.at(halves[k], i), b = view.at(halves[k], i + 1);
             if ((a.y > p.y) != (b.y > p.y)) {
                 double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
                 if (x > p.x) in = !in;
@@ -74,12 +117,13 @@ double sector_angle(const Layout& layout, int32_t h, int32_t g) {
 
 double cycle_area(const Layout& layout, const int32_t* halves, int32_t count) {
     if (count == 0) return 0;
-    Vec2 o = half_edge_point(layout, halves[0], 0);
+    const CycleView view(layout, halves, count);
+    Vec2 o = view.at(halves[0], 0);
     double sum = 0;
     for (int32_t k = 0; k < count; ++k) {
         int32_t n = half_edge_point_count(layout, halves[k]);
         for (int32_t i = 0; i + 1 < n; ++i)
-            sum += cross(half_edge_point(layout, halves[k], i) - o, half_edge_point(layout, halves[k], i + 1) - o);
+            sum += cross(view.at(halves[k], i) - o, view.at(halves[k], i + 1) - o);
     }
     return sum / 2;
 }
@@ -205,7 +249,12 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
         lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
         lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
     }
-    const double extent = std::max(hi_x - lo_x, hi_y - lo_y);
+    double extent = std::max(hi_x - lo_x, hi_y - lo_y);
+    if (layout.on_surface()) {
+        double lo_z = HUGE_VAL, hi_z = -HUGE_VAL;
+        for (const Vec3& p : layout.space_points) lo_z = std::min(lo_z, p.z), hi_z = std::max(hi_z, p.z);
+        extent = std::max(extent, hi_z - lo_z);
+    }
     const double zero_area = 1e-12 * extent * extent;
 
     const int32_t cycles = f.cycle_count();
@@ -229,12 +278,12 @@ FaceSet build_faces(const Layout& layout, const std::pmr::vector<uint8_t>& arc_a
     // A domain-side cycle that encloses nothing is the inner boundary of the face round it.
     for (int32_t c = 0; c < cycles; ++c) {
         if (!domain_side[std::size_t(c)] || f.inside[std::size_t(c)]) continue;
-        Vec2 p = half_edge_point(layout, f.at(c, 0), 0);
+        const int32_t probe = f.at(c, 0);
         int32_t best = -1;
         for (int32_t d = 0; d < cycles; ++d) {
             if (!f.inside[std::size_t(d)]) continue;
             if (best >= 0 && f.area[std::size_t(d)] >= f.area[std::size_t(best)]) continue;
-            if (cycle_contains(layout, &f.cycle[std::size_t(f.cycle_start[std::size_t(d)])], f.size(d), p)) best = d;
+            if (cycle_contains(layout, &f.cycle[std::size_t(f.cycle_start[std::size_t(d)])], f.size(d), probe)) best = d;
         }
         if (best >= 0) ++f.holes[std::size_t(best)];
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 #include "layout/separatrices.hpp"
 
 namespace crossblock {
@@ -17,9 +18,11 @@ enum class NodeKind : uint8_t {
 };
 
 struct LayoutNode {
-    Vec2 at;
+    Vec2 at;  // on a surface the (x, y) of space_at
     NodeKind kind = NodeKind::singularity;
     int32_t ref = -1;
+    Vec3 space_at;  // on a surface: the node in space, and the surface's unit normal there
+    Vec3 normal;    // (the plane of its rotation order); zero in the plane
 };
 
 enum class ArcKind : uint8_t {
@@ -51,11 +54,18 @@ struct LayoutBlock {
 
 struct Layout {
     explicit Layout(std::pmr::memory_resource* m)
-        : separatrices(m), nodes(m), arcs(m), points(m), sector_quarters(m), blocks(m), block_arcs(m) {}
+        : separatrices(m), nodes(m), arcs(m), points(m), space_points(m), point_normals(m), sector_quarters(m),
+          blocks(m), block_arcs(m) {}
     Separatrices separatrices;
     std::pmr::vector<LayoutNode> nodes;
     std::pmr::vector<LayoutArc> arcs;
     std::pmr::vector<Vec2> points;
+    // On a surface, one per point: the point in space (points holds its (x, y)) and the
+    // surface's unit normal there. Empty in the plane. Every angle of the layout on a surface
+    // is measured in the tangent plane these give (layout/layout_geometry.hpp).
+    std::pmr::vector<Vec3> space_points;
+    std::pmr::vector<Vec3> point_normals;
+    bool on_surface() const { return !space_points.empty(); }
     // Per half-edge h (faces.hpp): the quarter turns the cross-field makes across the sector
     // from h counter-clockwise to the next half-edge round its origin. A block corner is a
     // sector of one quarter, a side vertex one of two (layout/sectors.hpp).

@@ -6,13 +6,44 @@
 #include <limits>
 
 #include "core/constants.hpp"
+#include "geometry/vec3_math.hpp"
 #include "layout/faces.hpp"
+#include "layout/layout_geometry.hpp"
 
 namespace crossblock {
 
 namespace {
 
 constexpr double kDirectionTolerance = 1e-6;  // radians: a fan's first arc against its field corner's start
+
+// On a surface: the chart direction at mesh vertex v (field.edge_direction) of the loop or
+// feature edge the chord v -> b leaves along, the edge whose direction in space is nearest
+// the chord's. A loop or feature arc runs along mesh edges, so the chord lies on one, and that
+// edge's direction in v's chart is the start of the fan it begins: no projection of the chord
+// into a tangent plane, whose angles are not the chart's at a vertex with curvature.
+double chord_chart_direction(const TriMesh& mesh, const CrossField& field, int32_t v, const Vec3& b) {
+    const MeshEdges& e = field.edges;
+    const Vec3 p = mesh.positions[std::size_t(v)];
+    const Vec3 d = space::unit(space::sub(b, p));
+    double best = -HUGE_VAL, direction = 0;
+    for (int32_t k = e.vertex_triangle_start[std::size_t(v)]; k < e.vertex_triangle_start[std::size_t(v) + 1]; ++k) {
+        const int32_t t = e.vertex_triangles[std::size_t(k)];
+        for (int32_t i = 0; i < 3; ++i) {
+            const int32_t edge = e.triangle_edges[3 * std::size_t(t) + std::size_t(i)];
+            if (!edge_is_cut(e.edge_tags[std::size_t(edge)])) continue;
+            const int32_t a = e.edge_vertices[2 * std::size_t(edge)], c = e.edge_vertices[2 * std::size_t(edge) + 1];
+            if (a != v && c != v) continue;
+            const Vec3 w = space::unit(space::sub(mesh.positions[std::size_t(a == v ? c : a)], p));
+            const double cosine = space::dot(w, d);
+            if (cosine > best) {
+                best = cosine;
+                const std::size_t side = a == v ? 0 : 1;
+                direction = field.edge_direction[2 * std::size_t(edge) + side];
+            }
+        }
+    }
+    return direction;
+}
 
 bool is_cut(const Layout& layout, int32_t h) {
     const ArcKind k = layout.arcs[std::size_t(half_edge_arc(h))].kind;
@@ -87,7 +118,8 @@ void apportion(const double* angle, int32_t count, int32_t q, int32_t floor_each
 
 }  // namespace
 
-void assign_sector_quarters(const CrossField& field, Layout& layout, std::pmr::memory_resource* memory) {
+void assign_sector_quarters(const TriMesh& mesh, const CrossField& field, Layout& layout,
+                            std::pmr::memory_resource* memory) {
     const std::pmr::vector<uint8_t> all(memory);
     const Rotation r = build_rotation(layout, all, memory);
     layout.sector_quarters.assign(2 * layout.arcs.size(), 0);
@@ -138,9 +170,15 @@ void assign_sector_quarters(const CrossField& field, Layout& layout, std::pmr::m
             else if (vertex < 0)
                 q = 2;
             else {
-                const Vec2 a = half_edge_point(layout, h0, 0), b = half_edge_point(layout, h0, 1);
-                const Vec2 p = b - a;
-                q = fan_quarters(field, corners_by_vertex, vertex, std::atan2(p.y, p.x), chord_direction_tolerance(a, b));
+                if (layout.on_surface()) {
+                    q = fan_quarters(field, corners_by_vertex, vertex,
+                                     chord_chart_direction(mesh, field, vertex, half_edge_space_point(layout, h0, 1)),
+                                     kDirectionTolerance);
+                } else {
+                    const Vec2 a = half_edge_point(layout, h0, 0), b = half_edge_point(layout, h0, 1);
+                    const Vec2 p = b - a;
+                    q = fan_quarters(field, corners_by_vertex, vertex, std::atan2(p.y, p.x), chord_direction_tolerance(a, b));
+                }
             }
             angle.assign(std::size_t(count), 0);
             share.assign(std::size_t(count), 0);

@@ -4,6 +4,7 @@
 
 #include "field/cross_field.hpp"
 #include "layout/layout.hpp"
+#include "mesh/trimesh.hpp"
 
 namespace crossblock {
 
@@ -14,8 +15,10 @@ namespace crossblock {
 // the field turns with the boundary). A fan of S sectors and Q quarters gives each sector
 // one quarter when S == Q, the case for every corner, singular point and landing the tracer
 // makes; otherwise quarters go by angle, largest remainder first, at least one each while
-// S <= Q. Sectors outside the domain get 0.
-void assign_sector_quarters(const CrossField& field, Layout& layout, std::pmr::memory_resource* memory);
+// S <= Q. Sectors outside the domain get 0. On a surface a fan's first arc is matched to its
+// field corner by the mesh edge it leaves along (whose chart direction is the fan's start).
+void assign_sector_quarters(const TriMesh& mesh, const CrossField& field, Layout& layout,
+                            std::pmr::memory_resource* memory);
 
 // Arc a is about to be removed: each sector that ends at one of its half-edges absorbs the
 // half-edge's own sector. pred_from / pred_to are the half-edges before 2a and 2a + 1 round

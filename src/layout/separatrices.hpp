@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 #include "field/cross_field.hpp"
 #include "mesh/trimesh.hpp"
 
@@ -38,15 +39,19 @@ enum class SeparatrixEnd : uint8_t {
 };
 
 struct Separatrix {
-    explicit Separatrix(std::pmr::memory_resource* m) : points(m) {}
+    explicit Separatrix(std::pmr::memory_resource* m) : points(m), space_points(m) {}
     SeparatrixSource source = SeparatrixSource::singularity;
     int32_t source_index = -1;
-    double direction = 0;           // of the first step, radians
+    double direction = 0;           // of the first step, radians (on a surface in the start
+                                    // triangle's own chart, layout/trace_chart.hpp)
     SeparatrixEnd end = SeparatrixEnd::boundary;
     int32_t end_ref = -1;
     int32_t end_segment = -1;
     double end_param = 0;
     std::pmr::vector<Vec2> points;  // from the start (the singular point or the corner vertex) to the end
+    // On a surface the path is in space instead (points stays empty): each point on the
+    // surface, where a step of the walk ended (design §9).
+    std::pmr::vector<Vec3> space_points;
     double length = 0;
 };
 
@@ -77,6 +82,9 @@ struct Separatrices {
 // so which one stops at a meeting depends on the geometry, not on the order of emission. Then
 // narrow pairs are snapped one at a time; the traces a snap or a withdrawal sets going again
 // advance from where they stood, after the others have finished.
+// On a surface (mesh.is_surface()) the same tracer runs with its points in space: each step in
+// the own chart of the triangle it starts in (the crosses expressed there, the walk unfolding
+// the triangles it enters), the tests between paths in one triangle's chart.
 // Deterministic; every container lives on memory. Throws Failure(Status::internal) if a
 // trace leaves the mesh, std::bad_alloc when memory runs out.
 Separatrices trace_separatrices(const TriMesh& mesh, const CrossField& field, const SeparatrixOptions& options,

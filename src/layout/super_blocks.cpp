@@ -4,12 +4,24 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "geometry/vec3_math.hpp"
 #include "layout/faces.hpp"
+#include "layout/layout_geometry.hpp"
 #include "layout/sectors.hpp"
 
 namespace crossblock {
 
 namespace {
+
+// Appends a copy of point k (with its point in space and normal on a surface).
+void copy_point(Layout& layout, std::size_t k) {
+    const Vec2 p = layout.points[k];
+    layout.points.push_back(p);
+    if (!layout.on_surface()) return;
+    const Vec3 x = layout.space_points[k], n = layout.point_normals[k];
+    layout.space_points.push_back(x);
+    layout.point_normals.push_back(n);
+}
 
 // Removes node n if it is a landing or a T-junction left between two arcs of one loop or one
 // separatrix: they become one arc.
@@ -38,10 +50,8 @@ void dissolve(Layout& layout, std::pmr::vector<uint8_t>& arc_alive, std::pmr::ve
     joined.kind = a.kind;
     joined.ref = a.ref;
     joined.first = int32_t(layout.points.size());
-    for (int32_t i = 0; i < a.count; ++i)
-        layout.points.push_back(layout.points[std::size_t(a.first + (a_reversed ? a.count - 1 - i : i))]);
-    for (int32_t i = 1; i < b.count; ++i)
-        layout.points.push_back(layout.points[std::size_t(b.first + (b_reversed ? b.count - 1 - i : i))]);
+    for (int32_t i = 0; i < a.count; ++i) copy_point(layout, std::size_t(a.first + (a_reversed ? a.count - 1 - i : i)));
+    for (int32_t i = 1; i < b.count; ++i) copy_point(layout, std::size_t(b.first + (b_reversed ? b.count - 1 - i : i)));
     joined.count = a.count + b.count - 1;
     layout.arcs.push_back(joined);
     // Its ends keep the sectors of the arcs they continue.
@@ -74,6 +84,13 @@ double polyline_turn(const Layout& layout, int32_t h) {
     const int32_t n = half_edge_point_count(layout, h);
     double turn = 0;
     for (int32_t i = 1; i + 1 < n; ++i) {
+        if (layout.on_surface()) {
+            // Seen from the side the surface's normal at the point faces.
+            const Vec3 p = half_edge_space_point(layout, h, i);
+            turn += turn_about(half_edge_normal(layout, h, i), space::sub(p, half_edge_space_point(layout, h, i - 1)),
+                               space::sub(half_edge_space_point(layout, h, i + 1), p));
+            continue;
+        }
         const Vec2 a = half_edge_point(layout, h, i) - half_edge_point(layout, h, i - 1);
         const Vec2 b = half_edge_point(layout, h, i + 1) - half_edge_point(layout, h, i);
         turn += std::atan2(cross(a, b), dot(a, b));
@@ -192,6 +209,7 @@ void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
     }
     std::pmr::vector<LayoutArc> arcs(memory);
     std::pmr::vector<Vec2> points(memory);
+    std::pmr::vector<Vec3> space_points(memory), normals(memory);
     std::pmr::vector<int8_t> quarters(memory);
     for (std::size_t a = 0; a < layout.arcs.size(); ++a) {
         if (!arc_alive[a]) continue;
@@ -199,7 +217,13 @@ void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
         quarters.push_back(layout.sector_quarters[2 * a + 1]);
         LayoutArc arc = layout.arcs[a];
         const int32_t first = int32_t(points.size());
-        for (int32_t i = 0; i < arc.count; ++i) points.push_back(layout.points[std::size_t(arc.first + i)]);
+        for (int32_t i = 0; i < arc.count; ++i) {
+            const std::size_t k = std::size_t(arc.first + i);
+            points.push_back(layout.points[k]);
+            if (!layout.on_surface()) continue;
+            space_points.push_back(layout.space_points[k]);
+            normals.push_back(layout.point_normals[k]);
+        }
         arc.first = first;
         arc.from = renumber[std::size_t(arc.from)];
         arc.to = renumber[std::size_t(arc.to)];
@@ -208,6 +232,10 @@ void compact_layout(Layout& layout, const std::pmr::vector<uint8_t>& arc_alive,
     layout.nodes.swap(nodes);
     layout.arcs.swap(arcs);
     layout.points.swap(points);
+    if (layout.on_surface()) {
+        layout.space_points.swap(space_points);
+        layout.point_normals.swap(normals);
+    }
     layout.sector_quarters.swap(quarters);
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "field/angles.hpp"
+#include "layout/trace_chart.hpp"
 
 namespace crossblock {
 
@@ -40,18 +41,46 @@ int32_t wedge_triangle(const TriMesh& mesh, const CrossField& field, int32_t v, 
     return chosen;
 }
 
+// On a surface: the triangle round v whose wedge in v's chart holds chart direction
+// `direction` (the first in index order, or the nearest miss), and the direction in that
+// triangle's own chart. A corner lies on a loop or feature, whose chart keeps true angles.
+int32_t chart_wedge_triangle(const TriMesh& mesh, const CrossField& field, int32_t v, double& direction) {
+    const MeshEdges& edges = field.edges;
+    int32_t chosen = -1;
+    double chosen_score = -HUGE_VAL, chosen_offset = 0;
+    for (int32_t k = edges.vertex_triangle_start[std::size_t(v)]; k < edges.vertex_triangle_start[std::size_t(v) + 1]; ++k) {
+        const int32_t t = edges.vertex_triangles[std::size_t(k)];
+        const std::size_t slot = 3 * std::size_t(t) + std::size_t(corner_of(mesh, t, v));
+        const double offset = std::remainder(direction - field.corner_direction[slot], kTwoPi);
+        const double score = std::min(offset, field.corner_angle[slot] - offset);
+        if (score > chosen_score) {
+            chosen_score = score;
+            chosen = t;
+            chosen_offset = std::min(std::max(offset, 0.0), field.corner_angle[slot]);
+        }
+        if (score >= 0) break;
+    }
+    if (chosen < 0) return chosen;
+    const PlacedTriangle pt = own_chart(mesh, chosen);
+    const int32_t j = corner_of(mesh, chosen, v);
+    const Vec2 e = pt.p[(j + 1) % 3] - pt.p[j];
+    direction = std::atan2(e.y, e.x) + chosen_offset;
+    return chosen;
+}
+
 }  // namespace
 
 double star_direction(const TriMesh& mesh, const CrossField& field, const Singularity& s) {
-    const Vec2 c{s.at.x, s.at.y};
     const int32_t t = s.triangle;
+    const PlacedTriangle pt = own_chart(mesh, t);
+    const Vec2 c = space_to_chart(mesh, pt, s.at);
     double best_g = HUGE_VAL, best_dir = 0;
     for (int32_t i = 0; i < 3; ++i) {
         const int32_t e = field.edges.triangle_edges[3 * std::size_t(t) + std::size_t(i)];
         const int32_t va = field.edges.edge_vertices[2 * std::size_t(e)];
         const int32_t vb = field.edges.edge_vertices[2 * std::size_t(e) + 1];
-        const Vec2 a = pv(mesh, va), b = pv(mesh, vb);
-        const double th = field.theta[std::size_t(va)], delta = field.edge_delta[std::size_t(e)];
+        const Vec2 a = pt.p[corner_of(mesh, t, va)], b = pt.p[corner_of(mesh, t, vb)];
+        const double th = cross_in_chart(mesh, field, pt, corner_of(mesh, t, va), std::atan2((b - a).y, (b - a).x)), delta = field.edge_delta[std::size_t(e)];
         auto point = [&](double u) { return a + u * (b - a); };
         auto g = [&](double u) {
             const Vec2 x = point(u) - c;
@@ -98,6 +127,7 @@ void separatrix_seeds(const TriMesh& mesh, const CrossField& field, std::pmr::ve
             seed.source_kind = 0;
             seed.source_index = int32_t(i);
             seed.at = {s.at.x, s.at.y};
+            seed.space_at = s.at;
             seed.triangle = s.triangle;
             seed.direction = alpha + kTwoPi * double(m) / double(count);
             out.push_back(seed);
@@ -127,7 +157,13 @@ void separatrix_seeds(const TriMesh& mesh, const CrossField& field, std::pmr::ve
             seed.source_index = int32_t(i);
             seed.at = pv(mesh, fc.vertex);
             seed.direction = fc.start + rel[j];
-            seed.triangle = wedge_triangle(mesh, field, fc.vertex, {std::cos(seed.direction), std::sin(seed.direction)});
+            if (field.planar) {
+                seed.space_at = Vec3{seed.at.x, seed.at.y, 0};
+                seed.triangle = wedge_triangle(mesh, field, fc.vertex, {std::cos(seed.direction), std::sin(seed.direction)});
+            } else {
+                seed.space_at = mesh.positions[std::size_t(fc.vertex)];
+                seed.triangle = chart_wedge_triangle(mesh, field, fc.vertex, seed.direction);
+            }
             out.push_back(seed);
         }
     }

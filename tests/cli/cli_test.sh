@@ -314,7 +314,7 @@ run 0 "--until triangulate writes svg, msh, vtk" --until triangulate --svg --msh
 check "triangulate: svg written" has "$TMP/tri/square_hole.svg" "<svg"
 check "triangulate: msh written" has "$TMP/tri/square_hole.msh" 'MeshFormat'
 check "triangulate: vtk written" has "$TMP/tri/square_hole.vtk" "UNSTRUCTURED_GRID"
-run 3 "surface input past the field stage" --until layout "$TMP/wing.obj"
+run 3 "surface input past the divisions stage" --until mesh "$TMP/wing.obj"
 check "surface input: not implemented" has "$ERR" "not implemented"
 
 summary

@@ -109,10 +109,21 @@ check "field: a VTK file" test -s "$TMP/field/sphere_octant.vtk"
 run 0 "the hemisphere to the field stage" --until field --quiet --report - "$EXAMPLES/hemisphere.off"
 check "field: four 3-valent points on the hemisphere" has "$OUT" '"negative": 4, "positive": 0'
 
-# --- the stages after field are not there yet: exit 3, said so ----------------------------
+# --- layout and divisions (issue 19): blocks on the surface, the arcs in space ------------
+
+run 0 "the sphere octant to the divisions stage" --until divisions --quiet --vtk -o "$TMP/divisions" \
+    --report "$TMP/octant_divisions.json" "$EXAMPLES/sphere_octant.obj"
+check "layout: three blocks on the octant" has "$TMP/octant_divisions.json" '"blocks": 3, '
+check "layout: valid" has "$TMP/octant_divisions.json" '"blocks_valid": true'
+check "divisions: solved" has "$TMP/octant_divisions.json" '"status": "optimal"'
+check "layout: the VTK file's arcs in space" has "$TMP/divisions/sphere_octant.vtk" '^0\.[0-9e-]* 0\.[0-9e-]* 0\.[0-9]'
+run 0 "the hemisphere to the layout stage" --until layout --quiet --report - "$EXAMPLES/hemisphere.off"
+check "layout: five blocks on the hemisphere" has "$OUT" '"blocks": 5, '
+
+# --- the mesh stage is not there yet: exit 3, said so --------------------------------------
 
 run 3 "a surface to the mesh stage" --quiet -o "$TMP/later" "$EXAMPLES/sphere_octant.obj"
-check "later stages: not implemented" has "$ERR" "the layout stage on a triangulated surface is not implemented yet"
+check "later stages: not implemented" has "$ERR" "the mesh stage on a triangulated surface is not implemented yet"
 check "later stages: nothing written" empty_dir "$TMP/later"
 run 3 "an SVG of a surface" --until geometry --svg -o "$TMP/svg" "$EXAMPLES/sphere_octant.obj"
 check "an SVG of a surface: not implemented" has "$ERR" "not implemented yet"

@@ -76,8 +76,8 @@ contains
     call check_status(ierr, CB_OK, "the geometry stage on a surface")
     json = cbf_result_report(r)
     call check(index(json, '"surface": {"vertices": 91, "triangles": 144, "loops": 1,') > 0, "the report's surface")
-    call cbf_decompose(ctx, g, r, until=CB_STAGE_LAYOUT, ierr=ierr)
-    call check_status(ierr, CB_ERR_NOT_IMPLEMENTED, "the stages after field")
+    call cbf_decompose(ctx, g, r, until=CB_STAGE_MESH, ierr=ierr)
+    call check_status(ierr, CB_ERR_NOT_IMPLEMENTED, "the mesh stage")
     call check(index(cbf_context_errmsg(ctx), "not implemented yet") > 0, "... say so")
   end subroutine test_loaded_octant
 
