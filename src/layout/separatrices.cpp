@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <functional>
 #include <queue>
-#include <type_traits>
 #include <utility>
 
 #include "core/constants.hpp"
@@ -112,13 +111,13 @@ struct IndexEntry {
 template <class P>
 class Tracer {
     struct Front {
-    P pos;
-    int32_t triangle = -1;
-    double heading = 0;  // radians, in the triangle's own chart
-    P way;               // the heading as a path vector (comparable between fronts)
-    double step = 0;     // the last step length
-    bool done = false;
-    int64_t steps = 0;
+        P pos;
+        int32_t triangle = -1;
+        double heading = 0;  // radians, in the triangle's own chart
+        P way;               // the heading as a path vector (comparable between fronts)
+        double step = 0;     // the last step length
+        bool done = false;
+        int64_t steps = 0;
     };
 
 public:
