@@ -431,7 +431,8 @@ void run_pipeline(cb_context* ctx, const Input& in, bool* ok, std::string* why) 
 
 // A triangulated surface (issue 17): read and cleaned by cb_geometry_parse (or given by
 // cb_geometry_from_triangles when in.text is empty: a square of two triangles), run to the
-// geometry stage, reported, and every surface view read.
+// divisions stage (the last a surface has, issue 19: its field, separatrices and blocks on
+// it), reported, and every surface view read.
 void run_surface(cb_context* ctx, const Input& in, bool* ok, std::string* why) {
     static const double xyz[] = {0, 0, 0, 1, 0, 0, 1, 1, 0.5, 0, 1, 0};
     static const int32_t square[] = {0, 1, 2, 0, 2, 3};
@@ -450,13 +451,14 @@ void run_surface(cb_context* ctx, const Input& in, bool* ok, std::string* why) {
         return;
     }
     if (cb_options_init(&options, sizeof options) != CB_OK) return;
-    options.until = CB_STAGE_GEOMETRY;
+    options.until = CB_STAGE_DIVISIONS;
     if (cb_decompose(ctx, g, &options, &r) != CB_OK) {
         *why = cb_context_errmsg(ctx);
         return;
     }
     if (cb_result_report(r, &text, &length) != CB_OK || std::strstr(text, "\"surface\": {") == nullptr ||
-        std::strstr(text, "\"gauss_bonnet_ok\": true") == nullptr) {
+        std::strstr(text, "\"gauss_bonnet_ok\": true") == nullptr ||
+        std::strstr(text, "\"blocks_valid\": true") == nullptr) {
         *why = "report";
         return;
     }
@@ -598,7 +600,7 @@ int main(int argc, char** argv) {
         cb_context_memory(ctx, nullptr, &peak, nullptr, nullptr);
         cb_context_destroy(ctx);
         long n = region.close();
-        check(ok, "surface to the geometry stage on a fixed buffer", in.name + ": " + why);
+        check(ok, "surface to the divisions stage on a fixed buffer", in.name + ": " + why);
         check(n == 0, "no global allocation for a surface with a fixed buffer", in.name + ": " + region.detail());
         std::printf("zero_alloc: fixed buffer  %-16s %ld global allocations, arena peak %6zu bytes\n",
                     in.name.c_str(), n, peak);
