@@ -4,12 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <map>
-#include <optional>
 #include <utility>
 
 #include "core/failure.hpp"
-#include "geometry/closest_point.hpp"
 #include "geometry/surface.hpp"
+#include "geometry/vec3_math.hpp"
 
 namespace crossblock {
 
@@ -20,7 +19,8 @@ namespace {
 struct Station {
     Vec3 at;
     int32_t node;
-    int32_t vertex = -1;  // the mesh vertex it is, if any
+    int32_t vertex = -1;    // the mesh vertex it is, if any
+    int32_t triangle = -1;  // else, on a surface, the triangle it lies in
 };
 
 inline bool operator==(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
@@ -50,6 +50,9 @@ Vec3 path_point(const Separatrix& l, std::size_t i) {
     if (!l.space_points.empty()) return l.space_points[i];
     return Vec3{l.points[i].x, l.points[i].y, 0};
 }
+int32_t path_triangle(const Separatrix& l, std::size_t i) {
+    return i < l.space_triangles.size() ? l.space_triangles[i] : -1;
+}
 
 class GraphBuilder {
 public:
@@ -59,9 +62,7 @@ public:
           by_position_(memory), vertex_node_(std::size_t(mesh.vertex_count()), -1, memory),
           corner_node_(field.corners.size(), -1, memory), start_node_(memory), end_node_(memory),
           start_at_(memory), end_at_(memory), end_state_(memory), cuts_(memory), landings_(memory),
-          stations_(memory), other_(memory), loop_out_(memory) {
-        if (domain.is_surface()) locator_.emplace(*domain.surface, memory);
-    }
+          stations_(memory), other_(memory), loop_out_(memory), surface_(mesh.is_surface()) {}
 
     void run() {
         const auto& lines = layout_.separatrices.lines;
@@ -107,8 +108,7 @@ private:
     std::pmr::vector<EdgeLanding> landings_;
     std::pmr::vector<Station> stations_, other_;
     std::pmr::vector<int32_t> loop_out_;  // per vertex: the loop edge leaving it, domain on its left
-    // On a surface: the closest points of the surface, for the normal at a layout point.
-    std::optional<SurfaceLocator> locator_;
+    bool surface_;  // points in space, each with the surface's normal there
 
     Vec3 vertex_point(int32_t v) const {
         if (mesh_.is_surface()) return mesh_.positions[std::size_t(v)];
@@ -116,10 +116,14 @@ private:
     }
     // The surface's unit normal at a point on it: at a mesh vertex the vertex's (its frame's,
     // from all its triangles: at the corner of a cube no one face's normal sees the three
-    // edges apart), elsewhere its closest triangle's (design §9).
-    Vec3 normal_at(const Vec3& at, int32_t vertex) const {
+    // edges apart), elsewhere the normal of the triangle it lies in (design §9).
+    Vec3 normal_at(int32_t vertex, int32_t triangle) const {
         if (vertex >= 0) return field_.frames[std::size_t(vertex)].n;
-        return locator_->normal(locator_->closest(at).triangle);
+        if (triangle < 0) fail(Status::internal, {}, "layout: a point on the surface with no triangle");
+        const int32_t* t = &mesh_.triangles[3 * std::size_t(triangle)];
+        const Vec3 &a = mesh_.positions[std::size_t(t[0])], &b = mesh_.positions[std::size_t(t[1])],
+                   &c = mesh_.positions[std::size_t(t[2])];
+        return space::unit(space::cross(space::sub(b, a), space::sub(c, a)));
     }
 
     int32_t loop_count() const {
@@ -129,7 +133,7 @@ private:
         return domain_.is_surface() ? int32_t(domain_.surface->features.size()) : int32_t(domain_.features.size());
     }
 
-    int32_t add_node(const Vec3& at, NodeKind kind, int32_t ref, int32_t vertex = -1) {
+    int32_t add_node(const Vec3& at, NodeKind kind, int32_t ref, int32_t vertex, int32_t triangle) {
         const std::array<double, 3> key{at.x, at.y, at.z};
         auto it = by_position_.find(key);
         if (it != by_position_.end()) return it->second;
@@ -138,9 +142,9 @@ private:
         node.at = Vec2{at.x, at.y};
         node.kind = kind;
         node.ref = ref;
-        if (locator_) {
+        if (surface_) {
             node.space_at = at;
-            node.normal = normal_at(at, vertex);
+            node.normal = normal_at(vertex, triangle);
         }
         layout_.nodes.push_back(node);
         by_position_.emplace(key, index);
@@ -201,7 +205,7 @@ private:
     void make_corner_nodes() {
         for (std::size_t c = 0; c < field_.corners.size(); ++c) {
             int32_t v = field_.corners[c].vertex;
-            int32_t node = add_node(vertex_point(v), NodeKind::corner, int32_t(c), v);
+            int32_t node = add_node(vertex_point(v), NodeKind::corner, int32_t(c), v, -1);
             corner_node_[c] = node;
             vertex_node_[std::size_t(v)] = node;
         }
@@ -222,7 +226,8 @@ private:
         for (std::size_t k = 0; k < used.size(); ++k) {
             if (!used[k]) continue;
             const Vec3& c = field_.singularities[k].at;
-            node_of[k] = add_node(mesh_.is_surface() ? c : Vec3{c.x, c.y, 0}, NodeKind::singularity, int32_t(k));
+            node_of[k] = add_node(surface_ ? c : Vec3{c.x, c.y, 0}, NodeKind::singularity, int32_t(k), -1,
+                                  field_.singularities[k].triangle);
         }
         for (int32_t s = 0; s < line_count(); ++s) {
             const Separatrix& l = line(s);
@@ -254,11 +259,12 @@ private:
             int32_t node;
             if (l.end_param <= 0 || l.end_param >= 1) {
                 int32_t v = l.end_param <= 0 ? a : b;
-                node = add_node(vertex_point(v), NodeKind::landing, s, v);
+                node = add_node(vertex_point(v), NodeKind::landing, s, v, -1);
                 vertex_node_[std::size_t(v)] = node;
             } else {
-                node = add_node(lerp(vertex_point(a), vertex_point(b), l.end_param),
-                                NodeKind::landing, s);
+                const int32_t side = edges_.edge_triangles[2 * e] >= 0 ? edges_.edge_triangles[2 * e]
+                                                                        : edges_.edge_triangles[2 * e + 1];
+                node = add_node(lerp(vertex_point(a), vertex_point(b), l.end_param), NodeKind::landing, s, -1, side);
                 landings_.push_back(EdgeLanding{int32_t(e), l.end_param, node});
             }
             end_node_[std::size_t(s)] = node;
@@ -269,7 +275,7 @@ private:
 
     Vec3 node_point(int32_t node) const {
         const LayoutNode& n = layout_.nodes[std::size_t(node)];
-        return locator_ ? n.space_at : Vec3{n.at.x, n.at.y, 0};
+        return surface_ ? n.space_at : Vec3{n.at.x, n.at.y, 0};
     }
 
     // Point i of separatrix s, its ends moved onto their nodes.
@@ -300,19 +306,21 @@ private:
         if (t >= 1) ++segment, t = 0;
         if (t <= 0) t = 0;
         Vec3 at = t == 0 ? point(l.end_ref, segment) : lerp(point(l.end_ref, segment), point(l.end_ref, segment + 1), t);
-        int32_t node = add_node(at, NodeKind::t_junction, s);
+        // On the segment of l.end_ref from its point `segment`: that point's triangle.
+        int32_t node = add_node(at, NodeKind::t_junction, s, -1, path_triangle(line(l.end_ref), std::size_t(segment)));
         cuts_.push_back(Cut{l.end_ref, segment, t, node});
         end_node_[std::size_t(s)] = node;
         end_at_[std::size_t(s)] = node_point(node);
         end_state_[std::size_t(s)] = 2;
     }
 
-    static void push(std::pmr::vector<Station>& s, const Vec3& at, int32_t node, int32_t vertex = -1) {
+    static void push(std::pmr::vector<Station>& s, const Vec3& at, int32_t node, int32_t vertex = -1,
+                     int32_t triangle = -1) {
         if (!s.empty() && s.back().at == at) {
             if (s.back().node < 0) s.back().node = node;
             return;
         }
-        s.push_back(Station{at, node, vertex});
+        s.push_back(Station{at, node, vertex, triangle});
     }
 
     // One arc between each two consecutive stations that are nodes; the first and last are.
@@ -329,11 +337,11 @@ private:
             arc.count = int32_t(i - begin + 1);
             for (std::size_t k = begin; k <= i; ++k) {
                 layout_.points.push_back(Vec2{s[k].at.x, s[k].at.y});
-                if (!locator_) continue;
+                if (!surface_) continue;
                 layout_.space_points.push_back(s[k].at);
                 // A node's point has the node's normal, so every arc at it agrees.
                 layout_.point_normals.push_back(s[k].node >= 0 ? layout_.nodes[std::size_t(s[k].node)].normal
-                                                               : normal_at(s[k].at, s[k].vertex));
+                                                               : normal_at(s[k].vertex, s[k].triangle));
             }
             layout_.arcs.push_back(arc);
             begin = i;
@@ -478,7 +486,8 @@ private:
                 else
                     push(out, node_point(ci->node), ci->node);
             }
-            push(out, point(s, i + 1), i + 2 == n ? end_node_[std::size_t(s)] : -1);
+            push(out, point(s, i + 1), i + 2 == n ? end_node_[std::size_t(s)] : -1, -1,
+                 path_triangle(line(s), std::size_t(i + 1)));
         }
         for (; ci != cuts_.end() && ci->line == s; ++ci) attach(ci->node);
     }
@@ -490,7 +499,8 @@ private:
         line_stations(s, stations_);
         if (l.end == SeparatrixEnd::joined) {
             line_stations(l.end_ref, other_);
-            for (std::size_t i = other_.size(); i-- > 0;) push(stations_, other_[i].at, other_[i].node, other_[i].vertex);
+            for (std::size_t i = other_.size(); i-- > 0;)
+                push(stations_, other_[i].at, other_[i].node, other_[i].vertex, other_[i].triangle);
         }
         emit(stations_, ArcKind::interior, s);
     }

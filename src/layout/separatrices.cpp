@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <queue>
+#include <type_traits>
 #include <utility>
 
 #include "core/constants.hpp"
@@ -123,7 +124,8 @@ class Tracer {
 public:
     Tracer(const TriMesh& mesh, const CrossField& field, const SeparatrixOptions& options, std::pmr::memory_resource* memory)
         : m_(mesh), f_(field), o_(options), mem_(memory), out_(memory), fronts_(memory), head_(memory),
-          entries_(memory), passed_(memory), scratch_(memory), tail_(memory), first_way_(memory) {}
+          entries_(memory), passed_(memory), scratch_(memory), tail_(memory), first_way_(memory),
+          tail_triangles_(memory) {}
 
     Separatrices run() {
         const int32_t nt = m_.triangle_count();
@@ -145,7 +147,7 @@ public:
             line.source_index = s.source_index;
             line.direction = s.direction;
             const P at = start_point(s);
-            path(line).push_back(at);
+            push_point(line, at, s.triangle);
             out_.lines.push_back(std::move(line));
             Front fr;
             fr.pos = at;
@@ -177,6 +179,8 @@ public:
     }
 
 private:
+    static constexpr bool is_space = std::is_same<P, Vec3>::value;
+
     std::pmr::vector<P>& path(Separatrix& l) const { return path_of(l, static_cast<P*>(nullptr)); }
     const std::pmr::vector<P>& path(const Separatrix& l) const { return path_of(l, static_cast<P*>(nullptr)); }
 
@@ -201,11 +205,23 @@ private:
         }
     }
 
-    // Appends x to line a as a regular point of the path (registered for the others).
-    void append(int32_t a, const P& x) {
+    // Line l's path grows by x, which lies in (or on the edge of) triangle `triangle`; on a
+    // surface the triangle is kept beside it (Separatrix::space_triangles).
+    void push_point(Separatrix& l, const P& x, int32_t triangle) {
+        path(l).push_back(x);
+        if (is_space) l.space_triangles.push_back(triangle);
+    }
+    void resize_path(Separatrix& l, std::size_t n) {
+        path(l).resize(n);
+        if (is_space) l.space_triangles.resize(n);
+    }
+
+    // Appends x (in triangle `triangle`) to line a as a regular point of the path (registered
+    // for the others).
+    void append(int32_t a, const P& x, int32_t triangle) {
         Separatrix& l = out_.lines[std::size_t(a)];
         l.length += norm(x - path(l).back());
-        path(l).push_back(x);
+        push_point(l, x, triangle);
         register_segment(a, int32_t(path(l).size()) - 2);
     }
 
@@ -304,14 +320,14 @@ private:
             if (at_midpoint) {
                 meet = 0.5 * (tip + (p + join_u * seg));
                 passed_.clear();
-                walk_points(fronts_[std::size_t(join_line)].triangle, tip, meet, &passed_);
+                const int32_t there =
+                    walk_points(fronts_[std::size_t(join_line)].triangle, tip, meet, &passed_).triangle;
                 other.length += norm(meet - tip);
-                path(other).push_back(meet);
+                push_point(other, meet, there);
                 register_segment(join_line, int32_t(path(other).size()) - 2);
             }
             passed_.clear();
-            walk_points(t, p, meet, &passed_);
-            append(a, meet);
+            append(a, meet, walk_points(t, p, meet, &passed_).triangle);
             line.end = SeparatrixEnd::joined;
             line.end_ref = join_line;
             other.end = SeparatrixEnd::joined;
@@ -328,14 +344,14 @@ private:
             const double reach = 1.5 * std::max(h, of.step);
             if (hit_line != a && !of.done && norm(path(other).back() - x) <= reach &&
                 dot(step_way, of.way) < -0.5) {
-                join(a, hit_line, hit_segment, hit_v, x);
+                join(a, hit_line, hit_segment, hit_v, x, w.triangle);
                 return;
             }
             if (runs_along(a, hit_line, hit_segment, x, 2 * mean_edge<P>(m_, t))) {
                 withdraw(a);
                 return;
             }
-            append(a, x);
+            append(a, x, w.triangle);  // x lies on this step, a part of a triangle away at most
             line.end = SeparatrixEnd::t_junction;
             line.end_ref = hit_line;
             line.end_segment = hit_segment;
@@ -350,7 +366,7 @@ private:
                 withdraw(a);
                 return;
             }
-            append(a, end);
+            append(a, end, w.triangle);
             line.end = SeparatrixEnd::boundary;
             line.end_ref = w.edge;
             line.end_param = w.edge_param;
@@ -358,7 +374,7 @@ private:
             return;
         }
 
-        append(a, end);
+        append(a, end, w.triangle);
         fr.pos = end;
         fr.triangle = w.triangle;
         // The heading carried from the walk's chart into the new triangle's own.
@@ -487,10 +503,11 @@ private:
 
         const int32_t s = lb.source_index;
         tail_.assign(path(lb).begin(), path(lb).begin() + std::ptrdiff_t(j) + 1);
+        if (is_space) tail_triangles_.assign(lb.space_triangles.begin(), lb.space_triangles.begin() + std::ptrdiff_t(j) + 1);
         withdraw(b);
         Separatrix& l = out_.lines[std::size_t(a)];
-        path(l).resize(i + 1);
-        for (std::size_t k = j + 1; k-- > 0;) path(l).push_back(tail_[k]);
+        resize_path(l, i + 1);
+        for (std::size_t k = j + 1; k-- > 0;) push_point(l, tail_[k], is_space ? tail_triangles_[k] : -1);
         // The new segments go into the index, walked out from the singular triangle.
         t = f_.singularities[std::size_t(s)].triangle;
         for (std::size_t k = 0; k < j; ++k) {
@@ -539,7 +556,7 @@ private:
     // stopped on it goes on.
     void withdraw(int32_t a) {
         Separatrix& line = out_.lines[std::size_t(a)];
-        path(line).resize(1);  // its index entries are stale from now on
+        resize_path(line, 1);  // its index entries are stale from now on
         line.length = 0;
         line.end = SeparatrixEnd::withdrawn;
         fronts_[std::size_t(a)].done = true;
@@ -553,7 +570,7 @@ private:
             if (l.end != SeparatrixEnd::t_junction || l.end_ref != a || l.end_segment < from) continue;
             // The front still stands where its last step began.
             l.length -= norm(path(l).back() - path(l)[path(l).size() - 2]);
-            path(l).pop_back();
+            resize_path(l, path(l).size() - 1);
             l.end = SeparatrixEnd::boundary;
             l.end_ref = l.end_segment = -1;
             l.end_param = 0;
@@ -565,10 +582,10 @@ private:
 
     // Line a ran head-on into the moving front b at x on b's segment: b is cut back to x and
     // both end there. T-junctions on b's discarded tip move onto its new last segment.
-    void join(int32_t a, int32_t b, int32_t segment, double v, const P& x) {
+    void join(int32_t a, int32_t b, int32_t segment, double v, const P& x, int32_t triangle) {
         Separatrix& lb = out_.lines[std::size_t(b)];
-        path(lb).resize(std::size_t(segment) + 1);
-        path(lb).push_back(x);
+        resize_path(lb, std::size_t(segment) + 1);
+        push_point(lb, x, triangle);
         lb.length = 0;
         for (std::size_t i = 1; i < path(lb).size(); ++i) lb.length += norm(path(lb)[i] - path(lb)[i - 1]);
         for (std::size_t i = 0; i < out_.lines.size(); ++i) {
@@ -587,7 +604,7 @@ private:
             const P oa = path(lb)[std::size_t(segment)];
             path(l).back() = oa + l.end_param * (x - oa);
         }
-        append(a, x);
+        append(a, x, triangle);
         Separatrix& la = out_.lines[std::size_t(a)];
         la.end = SeparatrixEnd::joined;
         la.end_ref = b;
@@ -609,6 +626,7 @@ private:
     std::pmr::vector<int32_t> scratch_;
     std::pmr::vector<P> tail_;       // a partner's path, while a snap splices it
     std::pmr::vector<P> first_way_;  // per line, the direction of its first step
+    std::pmr::vector<int32_t> tail_triangles_;  // on a surface, tail_'s triangles
     using Key = std::pair<double, int32_t>;
     std::priority_queue<Key, std::pmr::vector<Key>, std::greater<Key>> queue_{std::greater<Key>{},
                                                                            std::pmr::vector<Key>(mem_)};

@@ -39,7 +39,7 @@ enum class SeparatrixEnd : uint8_t {
 };
 
 struct Separatrix {
-    explicit Separatrix(std::pmr::memory_resource* m) : points(m), space_points(m) {}
+    explicit Separatrix(std::pmr::memory_resource* m) : points(m), space_points(m), space_triangles(m) {}
     SeparatrixSource source = SeparatrixSource::singularity;
     int32_t source_index = -1;
     double direction = 0;           // of the first step, radians (on a surface in the start
@@ -52,6 +52,9 @@ struct Separatrix {
     // On a surface the path is in space instead (points stays empty): each point on the
     // surface, where a step of the walk ended (design §9).
     std::pmr::vector<Vec3> space_points;
+    // On a surface, one per space point: the triangle it lies in (or on an edge of), so that
+    // later stages know the surface there without searching.
+    std::pmr::vector<int32_t> space_triangles;
     double length = 0;
 };
 
