@@ -4,6 +4,7 @@
 // arcs in space; the C API up to divisions, and the mesh stage refused.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory_resource>
@@ -229,6 +230,49 @@ TEST_CASE("surface layout: a walk unfolds the triangles it crosses: round a cyli
     }
 }
 
+TEST_CASE("surface layout: a walk aimed through a vertex goes on there, straight, on the surface") {
+    // From each triangle's centroid through its corners: the walk meets the vertex exactly,
+    // takes the wedge that holds its heading in the vertex chart, and goes on. A geodesic of
+    // length L on the unit sphere has the chord 2 sin(L / 2); a walk bent at the vertex, or
+    // stopped there, ends nearer its start.
+    for (const Motion& motion : cbtest::motions()) {
+        std::pmr::monotonic_buffer_resource memory;
+        Domain domain{&memory};
+        TriangleSoup soup(&memory);
+        cbtest::fill_soup(soup, analytic::hemisphere(12), motion, "hemisphere.obj");
+        make_surface_domain(domain, soup, SurfaceOptions{}, &memory);
+        const TriMesh mesh = surface_trimesh(*domain.surface, &memory);
+        Metric metric(domain, 0);
+        const CrossField field = compute_cross_field(domain, mesh, metric, FieldOptions{}, &memory);
+        const Vec3 centre = motion.apply({0, 0, 0});
+        int32_t walks = 0;
+        for (int32_t t = 0; t < mesh.triangle_count(); ++t) {
+            const PlacedTriangle chart = own_chart(mesh, t);
+            const Vec2 p = (1.0 / 3) * (chart.p[0] + chart.p[1] + chart.p[2]);
+            const Vec3 from = chart_to_space(mesh, chart, p);
+            for (int32_t i = 0; i < 3; ++i) {
+                const int32_t v = mesh.triangles[std::size_t(3 * t + i)];
+                if (mesh.vertex_flags[std::size_t(v)] & kVertexLoop) continue;
+                const Vec2 q = p + 3.0 * (chart.p[i] - p);
+                const double length = 3 * std::sqrt(dot(chart.p[i] - p, chart.p[i] - p)) / motion.scale;
+                std::pmr::vector<int32_t> passed(&memory);
+                const SegmentWalk w = walk_in_chart(mesh, field.edges, &field, chart, p, q, &passed);
+                if (w.hit_cut) continue;  // ran to the rim
+                const Vec3 to = chart_to_space(mesh, w.placed, w.end);
+                const double chord = distance(to, from) / motion.scale;
+                CHECK(chord > 0.98 * 2 * std::sin(length / 2));
+                CHECK(distance(to, centre) / motion.scale == doctest::Approx(1).epsilon(0.01));
+                // Every triangle round the vertex was passed.
+                const MeshEdges& e = field.edges;
+                for (int32_t k = e.vertex_triangle_start[std::size_t(v)]; k < e.vertex_triangle_start[std::size_t(v) + 1]; ++k)
+                    CHECK(std::find(passed.begin(), passed.end(), e.vertex_triangles[std::size_t(k)]) != passed.end());
+                ++walks;
+            }
+        }
+        CHECK(walks > 100);
+    }
+}
+
 TEST_CASE("surface layout: unfolding keeps every length of the triangle it lays out") {
     const analytic::Surface s = analytic::hemisphere(6);
     std::pmr::monotonic_buffer_resource memory;
@@ -257,6 +301,21 @@ TEST_CASE("surface layout: unfolding keeps every length of the triangle it lays 
             const Vec2 back = space_to_chart(mesh, next, chart_to_space(mesh, next, x));
             CHECK(std::hypot(back.x - x.x, back.y - x.y) < 1e-9 * 250);
         }
+    }
+}
+
+TEST_CASE("surface layout: an open tube, with no corner and no separatrix, is refused as not implemented (its seam)") {
+    for (int n : {16, 24}) {
+        Status status = Status::ok;
+        std::string message;
+        try {
+            SurfaceLayout run(analytic::open_tube(2, 2 * n, n / 2), Motion{});
+        } catch (const Failure& failure) {
+            status = failure.status();
+            message = failure.message();
+        }
+        CHECK(status == Status::not_implemented);
+        CHECK(message.find("the seam") != std::string::npos);
     }
 }
 

@@ -393,6 +393,13 @@ private:
         }
         std::size_t first = 0;
         while (first < stations_.size() && stations_[first].node < 0) ++first;
+        // On a surface this is a tube (an annulus with no corner and no separatrix, issue 19):
+        // its blocks need a seam from loop to loop, not written yet.
+        if (first == stations_.size() && surface_)
+            fail(Status::not_implemented, {},
+                 "layout: loop %d has no corner, landing point or other node on it: on a surface the seam that cuts "
+                 "such a tube open is not implemented yet",
+                 loop);
         if (first == stations_.size())
             fail(Status::stage, {}, "layout: loop %d has no corner, landing point or other node on it", loop);
         other_.clear();
