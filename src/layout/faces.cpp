@@ -48,12 +48,7 @@ struct CycleView {
     Vec3 u, v;
     bool surface;
     CycleView(const Layout& l, const int32_t* halves, int32_t count) : layout(l), surface(l.on_surface()) {
-        if (!surface) return;
-        const Vec3 n = cycle_normal(l, halves, count);
-        const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-        const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0} : ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-        u = space::unit(space::cross(n, axis));
-        v = space::cross(n, u);
+        if (surface) tangent_axes(cycle_normal(l, halves, count), u, v);
     }
     Vec2 at(int32_t h, int32_t i) const {
         if (!surface) return half_edge_point(layout, h, i);

@@ -19,12 +19,16 @@ std::size_t point_index(const Layout& layout, int32_t h, int32_t i) {
 
 }  // namespace
 
-double tangent_angle(const Vec3& n, const Vec3& d) {
-    // u: n crossed with the coordinate axis least along n, so u never degenerates.
+void tangent_axes(const Vec3& n, Vec3& u, Vec3& v) {
     const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
     const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0} : ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-    const Vec3 u = space::unit(space::cross(n, axis));
-    const Vec3 v = space::cross(n, u);
+    u = space::unit(space::cross(n, axis));
+    v = space::cross(n, u);
+}
+
+double tangent_angle(const Vec3& n, const Vec3& d) {
+    Vec3 u, v;
+    tangent_axes(n, u, v);
     return std::atan2(space::dot(d, v), space::dot(d, u));
 }
 

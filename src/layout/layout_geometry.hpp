@@ -7,8 +7,12 @@
 
 namespace crossblock {
 
-// The direction of d in the tangent plane of unit normal n, radians from an axis fixed by n
-// alone (so every arc leaving one node is measured from the same axis).
+// Two unit axes u, v of the plane across unit normal n, (u, v, n) right-handed, fixed by n
+// alone: u is n crossed with the coordinate axis least along n, so it never degenerates.
+void tangent_axes(const Vec3& n, Vec3& u, Vec3& v);
+
+// The direction of d in the tangent plane of unit normal n, radians from tangent_axes' u (so
+// every arc leaving one node is measured from the same axis).
 double tangent_angle(const Vec3& n, const Vec3& d);
 
 // The signed angle from a to b seen from the side n points to (counter-clockwise positive).
