@@ -149,6 +149,7 @@ void write_layout(const Layout& l, JsonWriter& json) {
     json.integer("arcs", int64_t(l.arcs.size()));
     json.integer("withdrawn", s.withdrawn);
     json.integer("narrow_snaps", s.narrow_snaps);
+    json.integer("unpinched", s.unpinched);
     json.integer("merged_arcs", l.merged_arcs);
     json.integer("repair_merges", l.repair_merges);
     json.integer("moved_corners", l.moved_corners);

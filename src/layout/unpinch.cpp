@@ -64,13 +64,18 @@ bool segments_meet(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
     return o1 * o2 <= 0 && o3 * o4 <= 0 && (o1 | o2 | o3 | o4) != 0;
 }
 
+// Whether segment pq meets the path pts from its point `from` on.
+bool crosses_path(const std::pmr::vector<Vec2>& pts, std::size_t from, Vec2 p, Vec2 q) {
+    for (std::size_t i = from + 1; i < pts.size(); ++i)
+        if (segments_meet(p, q, pts[i - 1], pts[i])) return true;
+    return false;
+}
+
 // Whether segment pq meets a separatrix other than the three of the point being moved.
 bool crosses_others(const Separatrices& s, std::size_t first, Vec2 p, Vec2 q) {
     for (std::size_t l = 0; l < s.lines.size(); ++l) {
         if (l >= first && l < first + 3) continue;
-        const std::pmr::vector<Vec2>& pts = s.lines[l].points;
-        for (std::size_t i = 1; i < pts.size(); ++i)
-            if (segments_meet(p, q, pts[i - 1], pts[i])) return true;
+        if (crosses_path(s.lines[l].points, 0, p, q)) return true;
     }
     return false;
 }
@@ -153,13 +158,24 @@ int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, cons
         const double bisector = fc.start + 0.5 * fc.angle;
         const Vec2 b = unit(bisector);
         const Hit wall = cast_onto_curves(mesh, edges, s, b);
-        if (wall.edge < 0) continue;
+        const double step = kSlideStep * metric.size_at(s);
+        if (wall.edge < 0 || !(step > 0)) continue;
+        // One landing on each side of the wedge: left of the bisector (the fan's last edge,
+        // counter-clockwise) or right of it (its first).
+        bool left[2];
+        for (int32_t k = 0; k < 2; ++k) {
+            const double side = cross(b, lines[shorts[k]].points.back() - tip);
+            left[k] = side > 0;
+            if (side == 0) left[1 - k] = left[k];  // on the bisector: no side, refused below
+        }
+        if (left[0] == left[1]) continue;
 
-        // The first place along the bisector, beyond the point, where the landings (a third of
-        // a turn either side of the bisector, as a symmetric 3-star) are long enough and land on
-        // the curves they landed on, each on its side of the bisector.
+        // The first place along the bisector, beyond the point, where the landings (kLandingTurn
+        // either side of the bisector) are long enough and land on the wedge's own sides: the
+        // curves the old ones landed on, seen from the tip within half the wedge's angle of its
+        // side (not a later piece of the same loop).
         const Separatrix& g = lines[third];
-        const double from = dot(s - tip, b), step = kSlideStep * metric.size_at(s);
+        const double from = dot(s - tip, b);
         Place chosen{{0, 0}, {}, 0};
         bool found = false;
         for (double t = from + step; t < from + 0.5 * wall.t && !found; t += step) {
@@ -169,10 +185,12 @@ int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, cons
             bool clear = true;
             for (int32_t k = 0; k < 2 && clear; ++k) {
                 const Separatrix& l = lines[shorts[k]];
-                const bool left = cross(b, l.points.back() - tip) > 0;
-                const Hit h = cast_onto_curves(mesh, edges, p, unit(bisector + (left ? kLandingTurn : -kLandingTurn)));
+                const Hit h = cast_onto_curves(mesh, edges, p, unit(bisector + (left[k] ? kLandingTurn : -kLandingTurn)));
+                const double side_direction = fc.start + (left[k] ? fc.angle : 0.0);
                 clear = h.edge >= 0 && edges.edge_tags[std::size_t(h.edge)] == edges.edge_tags[std::size_t(l.end_ref)] &&
-                        metric.length(p, h.at) >= kClear;
+                        metric.length(p, h.at) >= kClear &&
+                        std::fabs(std::remainder(std::atan2(h.at.y - tip.y, h.at.x - tip.x) - side_direction, 2 * kPi)) <
+                            0.5 * fc.angle;
                 place.landing[k] = h;
             }
             if (!clear) continue;
@@ -188,6 +206,8 @@ int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, cons
         if (crosses_others(separatrices, group, p, chosen.landing[0].at) ||
             crosses_others(separatrices, group, p, chosen.landing[1].at) ||
             (chosen.keep > 0 && crosses_others(separatrices, group, p, g.points[chosen.keep])) ||
+            (chosen.keep > 0 && (crosses_path(g.points, chosen.keep, p, chosen.landing[0].at) ||
+                                 crosses_path(g.points, chosen.keep, p, chosen.landing[1].at))) ||
             disturbs_others(separatrices, group, third, chosen.keep, head.source_index))
             continue;
 

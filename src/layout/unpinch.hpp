@@ -22,6 +22,9 @@ namespace crossblock {
 // A point is left alone if no place within kMaxSlide sizes and half the way to the wall ahead
 // will do, if a new segment would cross another separatrix, or if a separatrix stops on the
 // point, on a landing or on the part of the third line that goes.
+// The kite's corner at the new place is then about 170 degrees (the two landings nearly square
+// across the wedge): the mesh's smoothing moves the point, which is an interior vertex, and
+// this measured better than a symmetric star's 120 (docs/layout.md).
 // Returns how many points moved; each one's separatrices start at its new place.
 int32_t unpinch_singularities(const TriMesh& mesh, const CrossField& field, const Metric& metric,
                               Separatrices& separatrices);
