@@ -94,12 +94,15 @@ PlacedTriangle wedge_at_vertex(const TriMesh& mesh, const MeshEdges& edges, cons
     const int32_t i = corner_of(mesh, from.triangle, w);
     const Vec2 pw = from.p[i], first = from.p[(i + 1) % 3] - pw;
     const double heading = std::atan2(d.y, d.x);
-    // The heading in w's chart: its true angle from from's first edge, laid off from that
-    // edge's chart direction at the chart's scale in from's corner.
+    // The heading in w's chart: straight on from where the walk came in. The way back (-d)
+    // lies in from's corner, so its chart direction is exact there (its true angle from from's
+    // first edge, laid off at the chart's scale in that corner); straight on is half a turn
+    // from it in the chart, which splits w's angle defect evenly between the two sides.
     const double true_from = std::atan2(std::fabs(cross(first, from.p[(i + 2) % 3] - pw)), dot(first, from.p[(i + 2) % 3] - pw));
     const std::size_t slot = 3 * std::size_t(from.triangle) + std::size_t(i);
     const double scale_from = true_from > 0 ? f.corner_angle[slot] / true_from : 1.0;
-    const double in_chart = f.corner_direction[slot] + scale_from * std::remainder(heading - std::atan2(first.y, first.x), 2 * kPi);
+    const double back = std::remainder(heading + kPi - std::atan2(first.y, first.x), 2 * kPi);
+    const double in_chart = f.corner_direction[slot] + scale_from * back + kPi;
     double chosen_score = -HUGE_VAL, chosen_offset = 0;
     int32_t chosen_corner = 0;
     for (int32_t k = begin; k < end; ++k) {
