@@ -26,22 +26,15 @@ double chord_chart_direction(const TriMesh& mesh, const CrossField& field, int32
     const Vec3 p = mesh.positions[std::size_t(v)];
     const Vec3 d = space::unit(space::sub(b, p));
     double best = -HUGE_VAL, direction = 0;
-    for (int32_t k = e.vertex_triangle_start[std::size_t(v)]; k < e.vertex_triangle_start[std::size_t(v) + 1]; ++k) {
-        const int32_t t = e.vertex_triangles[std::size_t(k)];
-        for (int32_t i = 0; i < 3; ++i) {
-            const int32_t edge = e.triangle_edges[3 * std::size_t(t) + std::size_t(i)];
-            if (!edge_is_cut(e.edge_tags[std::size_t(edge)])) continue;
-            const int32_t a = e.edge_vertices[2 * std::size_t(edge)], c = e.edge_vertices[2 * std::size_t(edge) + 1];
-            if (a != v && c != v) continue;
-            const Vec3 w = space::unit(space::sub(mesh.positions[std::size_t(a == v ? c : a)], p));
-            const double cosine = space::dot(w, d);
-            if (cosine > best) {
-                best = cosine;
-                const std::size_t side = a == v ? 0 : 1;
-                direction = field.edge_direction[2 * std::size_t(edge) + side];
-            }
+    for_each_cut_edge_at(e, v, [&](int32_t edge, int32_t other) {
+        const Vec3 w = space::unit(space::sub(mesh.positions[std::size_t(other)], p));
+        const double cosine = space::dot(w, d);
+        if (cosine > best) {
+            best = cosine;
+            const std::size_t side = e.edge_vertices[2 * std::size_t(edge)] == v ? 0 : 1;
+            direction = field.edge_direction[2 * std::size_t(edge) + side];
         }
-    }
+    });
     return direction;
 }
 

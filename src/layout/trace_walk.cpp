@@ -23,19 +23,12 @@ inline Vec2 pv(const TriMesh& m, int32_t v) { return m.vertices[std::size_t(v)];
 // The cut edge at vertex w with the lowest index, and the param (0 or 1) of w on it.
 bool cut_edge_at(const MeshEdges& edges, int32_t w, int32_t& edge, double& param) {
     edge = -1;
-    for (int32_t k = edges.vertex_triangle_start[std::size_t(w)]; k < edges.vertex_triangle_start[std::size_t(w) + 1]; ++k) {
-        const int32_t t = edges.vertex_triangles[std::size_t(k)];
-        for (int32_t i = 0; i < 3; ++i) {
-            const int32_t e = edges.triangle_edges[3 * std::size_t(t) + std::size_t(i)];
-            if (!edge_is_cut(edges.edge_tags[std::size_t(e)])) continue;
-            const int32_t a = edges.edge_vertices[2 * std::size_t(e)], b = edges.edge_vertices[2 * std::size_t(e) + 1];
-            if (a != w && b != w) continue;
-            if (edge < 0 || e < edge) {
-                edge = e;
-                param = a == w ? 0.0 : 1.0;
-            }
+    for_each_cut_edge_at(edges, w, [&](int32_t e, int32_t) {
+        if (edge < 0 || e < edge) {
+            edge = e;
+            param = edges.edge_vertices[2 * std::size_t(e)] == w ? 0.0 : 1.0;
         }
-    }
+    });
     return edge >= 0;
 }
 

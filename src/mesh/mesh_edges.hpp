@@ -37,4 +37,19 @@ MeshEdges build_mesh_edges(const TriMesh& mesh, std::pmr::memory_resource* memor
 // are fixed and fans round a vertex stop there.
 inline bool edge_is_cut(int32_t tag) { return tag != kNoTag; }
 
+// Calls visit(edge, other) for each cut edge at vertex v, `other` its far end; an edge comes
+// once per triangle round v that it borders (twice inside a feature).
+template <class Visit>
+void for_each_cut_edge_at(const MeshEdges& e, int32_t v, Visit visit) {
+    for (int32_t k = e.vertex_triangle_start[std::size_t(v)]; k < e.vertex_triangle_start[std::size_t(v) + 1]; ++k) {
+        const int32_t t = e.vertex_triangles[std::size_t(k)];
+        for (int32_t i = 0; i < 3; ++i) {
+            const int32_t edge = e.triangle_edges[3 * std::size_t(t) + std::size_t(i)];
+            if (!edge_is_cut(e.edge_tags[std::size_t(edge)])) continue;
+            const int32_t a = e.edge_vertices[2 * std::size_t(edge)], b = e.edge_vertices[2 * std::size_t(edge) + 1];
+            if (a == v || b == v) visit(edge, a == v ? b : a);
+        }
+    }
+}
+
 }  // namespace crossblock
