@@ -17,6 +17,7 @@
 #include "geometry/metric.hpp"
 #include "geometry/surface.hpp"
 #include "mesh/surface_trimesh.hpp"
+#include "surface_capi_run.hpp"
 #include "surface_soups.hpp"
 
 using namespace crossblock;
@@ -187,24 +188,8 @@ TEST_CASE("surface field: a closed surface without features is refused as not im
 }
 
 TEST_CASE("surface field: through the C API to the field stage, singular points in space; the mesh stage refused") {
-    const analytic::Surface s = analytic::hemisphere(6);
-    std::vector<double> xyz;
-    for (const auto& p : s.points) xyz.insert(xyz.end(), p.begin(), p.end());
-    std::vector<int32_t> triangles;
-    for (const auto& t : s.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
-    cb_context* ctx = nullptr;
-    REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK);
-    cb_geometry* g = nullptr;
-    REQUIRE(cb_geometry_from_triangles(ctx, xyz.data(), int32_t(s.points.size()), triangles.data(),
-                                       int32_t(s.triangles.size()), &g) == CB_OK);
-    cb_options o;
-    cb_options_init(&o, sizeof o);
-    o.until = CB_STAGE_FIELD;
-    cb_result* r = nullptr;
-    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    int32_t stage = -1;
-    CHECK(cb_result_stage(r, &stage) == CB_OK);
-    CHECK(stage == CB_STAGE_FIELD);
+    cbtest::SurfaceCapiRun run(analytic::hemisphere(6), CB_STAGE_FIELD);
+    cb_result* r = run.result;
     const char* json = nullptr;
     REQUIRE(cb_result_report(r, &json, nullptr) == CB_OK);
     const std::string report(json);
@@ -222,10 +207,5 @@ TEST_CASE("surface field: through the C API to the field stage, singular points 
     CHECK(points == 4);
     const char* vtk = nullptr;
     CHECK(cb_result_vtk(r, &vtk, nullptr) == CB_OK);
-    o.until = CB_STAGE_MESH;
-    cb_result* later = nullptr;
-    CHECK(cb_decompose(ctx, g, &o, &later) == CB_ERR_NOT_IMPLEMENTED);
-    CHECK(std::string(cb_context_errmsg(ctx)).find("the mesh stage on a triangulated surface is not implemented yet") !=
-          std::string::npos);
-    cb_context_destroy(ctx);
+    run.check_mesh_refused();
 }

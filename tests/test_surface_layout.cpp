@@ -22,6 +22,7 @@
 #include "layout/trace_chart.hpp"
 #include "layout/trace_walk.hpp"
 #include "mesh/surface_trimesh.hpp"
+#include "surface_capi_run.hpp"
 #include "surface_soups.hpp"
 
 using namespace crossblock;
@@ -342,24 +343,8 @@ TEST_CASE("surface layout: the divisions' targets are lengths along the arcs in 
 }
 
 TEST_CASE("surface layout: through the C API to the divisions stage; nodes in space; the mesh stage refused") {
-    const analytic::Surface s = analytic::hemisphere(12);
-    std::vector<double> xyz;
-    for (const auto& p : s.points) xyz.insert(xyz.end(), p.begin(), p.end());
-    std::vector<int32_t> triangles;
-    for (const auto& t : s.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
-    cb_context* ctx = nullptr;
-    REQUIRE(cb_context_create(nullptr, nullptr, nullptr, &ctx) == CB_OK);
-    cb_geometry* g = nullptr;
-    REQUIRE(cb_geometry_from_triangles(ctx, xyz.data(), int32_t(s.points.size()), triangles.data(),
-                                       int32_t(s.triangles.size()), &g) == CB_OK);
-    cb_options o;
-    cb_options_init(&o, sizeof o);
-    o.until = CB_STAGE_DIVISIONS;
-    cb_result* r = nullptr;
-    REQUIRE(cb_decompose(ctx, g, &o, &r) == CB_OK);
-    int32_t stage = -1;
-    CHECK(cb_result_stage(r, &stage) == CB_OK);
-    CHECK(stage == CB_STAGE_DIVISIONS);
+    cbtest::SurfaceCapiRun run(analytic::hemisphere(12), CB_STAGE_DIVISIONS);
+    cb_result* r = run.result;
     int32_t nodes = 0, arcs = 0, blocks = 0;
     REQUIRE(cb_result_layout_counts(r, &nodes, &arcs, &blocks, nullptr, nullptr) == CB_OK);
     CHECK(blocks == 5);
@@ -380,10 +365,5 @@ TEST_CASE("surface layout: through the C API to the divisions stage; nodes in sp
     const std::string report(json);
     CHECK(report.find("\"blocks_valid\": true") != std::string::npos);
     CHECK(report.find("\"divisions\": {") != std::string::npos);
-    o.until = CB_STAGE_MESH;
-    cb_result* later = nullptr;
-    CHECK(cb_decompose(ctx, g, &o, &later) == CB_ERR_NOT_IMPLEMENTED);
-    CHECK(std::string(cb_context_errmsg(ctx)).find("the mesh stage on a triangulated surface is not implemented yet") !=
-          std::string::npos);
-    cb_context_destroy(ctx);
+    run.check_mesh_refused();
 }
