@@ -18,29 +18,14 @@
 #include "geometry/surface.hpp"
 #include "mesh/surface_trimesh.hpp"
 #include "surface_capi_run.hpp"
+#include "surface_runs.hpp"
 #include "surface_soups.hpp"
 
 using namespace crossblock;
 using cbtest::Motion;
+using cbtest::SurfaceField;
 
 namespace {
-
-// One surface through the field stage, on its own memory.
-struct SurfaceField {
-    std::pmr::monotonic_buffer_resource memory;
-    Domain domain{&memory};
-    TriMesh mesh{&memory};
-    CrossField field{&memory};
-
-    SurfaceField(const analytic::Surface& s, const Motion& motion) {
-        TriangleSoup soup(&memory);
-        cbtest::fill_soup(soup, s, motion, "surface.obj");
-        make_surface_domain(domain, soup, SurfaceOptions{}, &memory);
-        mesh = surface_trimesh(*domain.surface, &memory);
-        Metric metric(domain, 0);
-        field = compute_cross_field(domain, mesh, metric, FieldOptions{}, &memory);
-    }
-};
 
 struct Family {
     std::string name;

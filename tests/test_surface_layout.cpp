@@ -23,31 +23,14 @@
 #include "layout/trace_walk.hpp"
 #include "mesh/surface_trimesh.hpp"
 #include "surface_capi_run.hpp"
+#include "surface_runs.hpp"
 #include "surface_soups.hpp"
 
 using namespace crossblock;
 using cbtest::Motion;
+using cbtest::SurfaceLayout;
 
 namespace {
-
-// One surface through the layout stage, on its own memory.
-struct SurfaceLayout {
-    std::pmr::monotonic_buffer_resource memory;
-    Domain domain{&memory};
-    TriMesh mesh{&memory};
-    CrossField field{&memory};
-    Layout layout{&memory};
-
-    SurfaceLayout(const analytic::Surface& s, const Motion& motion) {
-        TriangleSoup soup(&memory);
-        cbtest::fill_soup(soup, s, motion, "surface.obj");
-        make_surface_domain(domain, soup, SurfaceOptions{}, &memory);
-        mesh = surface_trimesh(*domain.surface, &memory);
-        Metric metric(domain, 0);
-        field = compute_cross_field(domain, mesh, metric, FieldOptions{}, &memory);
-        layout = compute_layout(domain, mesh, field, metric, SeparatrixOptions{}, &memory);
-    }
-};
 
 struct Family {
     std::string name;
@@ -326,7 +309,7 @@ TEST_CASE("surface layout: the divisions' targets are lengths along the arcs in 
     for (const Motion& motion : cbtest::motions()) {
         SurfaceLayout run(analytic::quarter_cylinder(2, 24, 12), motion);
         REQUIRE(run.layout.blocks.size() == 1);
-        Metric metric(run.domain, 0);
+        const Metric& metric = *run.metric;
         const double size = metric.uniform_size();
         REQUIRE(size > 0);
         int straight = 0, round = 0;
