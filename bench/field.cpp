@@ -72,19 +72,19 @@ void time_field(const crossblock::Domain& domain, const crossblock::TriMesh& mes
     }
 }
 
-Run run(double h) {
+// Reads a domain (read(domain, its memory)), then times make_mesh(domain, metric, counting) as
+// the triangulation and the field stage on its mesh; a failure is the run's error.
+template <class Read, class MakeMesh>
+Run run_stages(Read read, MakeMesh make_mesh) {
     Run r;
     std::pmr::monotonic_buffer_resource domain_memory;
     crossblock::Domain domain(&domain_memory);
-    domain.name = "square with 16 holes";
-    const std::string text = bench::holes_domain_text(h);
     try {
-        crossblock::parse_cbg(domain, text.data(), text.size());
-        crossblock::validate_domain(domain);
+        read(domain, domain_memory);
         crossblock::Metric metric(domain);
         CountingResource counting;
         auto t0 = std::chrono::steady_clock::now();
-        crossblock::TriMesh mesh = crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &counting);
+        crossblock::TriMesh mesh = make_mesh(domain, metric, counting);
         auto t1 = std::chrono::steady_clock::now();
         r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
         r.triangles = mesh.triangle_count();
@@ -99,31 +99,30 @@ Run run(double h) {
     return r;
 }
 
+Run run(double h) {
+    const std::string text = bench::holes_domain_text(h);
+    return run_stages(
+        [&](crossblock::Domain& domain, std::pmr::memory_resource&) {
+            domain.name = "square with 16 holes";
+            crossblock::parse_cbg(domain, text.data(), text.size());
+            crossblock::validate_domain(domain);
+        },
+        [](const crossblock::Domain& domain, const crossblock::Metric& metric, CountingResource& counting) {
+            return crossblock::triangulate(domain, metric, crossblock::TriangulateOptions{}, &counting);
+        });
+}
+
 // The sphere octant cut n times along each side (n^2 triangles), through the field stage.
 Run run_surface(int n) {
-    Run r;
-    std::pmr::monotonic_buffer_resource memory;
-    try {
-        crossblock::Domain domain(&memory);
-        crossblock::TriangleSoup soup(&memory);
-        cbtest::fill_soup(soup, analytic::sphere_octant(n), {}, "sphere_octant.obj");
-        crossblock::make_surface_domain(domain, soup, crossblock::SurfaceOptions{}, &memory);
-        crossblock::Metric metric(domain);
-        CountingResource counting;
-        auto t0 = std::chrono::steady_clock::now();
-        crossblock::TriMesh mesh = crossblock::surface_trimesh(*domain.surface, &counting);
-        auto t1 = std::chrono::steady_clock::now();
-        r.triangulate_s = std::chrono::duration<double>(t1 - t0).count();
-        r.triangles = mesh.triangle_count();
-        r.vertices = mesh.vertex_count();
-        time_field(domain, mesh, metric, counting, r);
-        r.ok = true;
-    } catch (const crossblock::Failure& f) {
-        r.error = f.message();
-    } catch (const std::bad_alloc&) {
-        r.error = "out of memory";
-    }
-    return r;
+    return run_stages(
+        [n](crossblock::Domain& domain, std::pmr::memory_resource& memory) {
+            crossblock::TriangleSoup soup(&memory);
+            cbtest::fill_soup(soup, analytic::sphere_octant(n), {}, "sphere_octant.obj");
+            crossblock::make_surface_domain(domain, soup, crossblock::SurfaceOptions{}, &memory);
+        },
+        [](const crossblock::Domain& domain, const crossblock::Metric&, CountingResource& counting) {
+            return crossblock::surface_trimesh(*domain.surface, &counting);
+        });
 }
 
 }  // namespace
