@@ -41,9 +41,15 @@ constexpr double kKeep = 0.35;
 // contract's 10 (a tighter guard forbids more good moves than it saves: 8 met the contract
 // on 10 fewer of the adversarial seeds 0-599 than 9.5).
 constexpr double kAreaJump = 9.5;
+// keeps_areas pulls a refused place back toward the old one by halves down to this fraction.
+constexpr double kPullBackLeast = 1.0 / 16;
 // relieve_area_jumps: its passes, and the worst quad quality it may lower a star to.
 constexpr int32_t kAreaPasses = 8;
 constexpr double kAreaKeepQuality = 0.4;
+// The repair, the polish and the area relief, run again: each leaves places the others can
+// improve (a vertex the relief moved, a star the polish left once its neighbours moved).
+// Three rounds met the contract on 31 more of the adversarial seeds 0-599 than one, five on 2 more than three.
+constexpr int32_t kFinishRounds = 3;
 
 class Smoother {
 public:
@@ -75,9 +81,10 @@ public:
         result.inverted_before = int32_t(was_inverted_.size());
         if (result.inverted_before > 0) untangle();
         result.sweeps = smooth();
-        repair();
-        polish();
-        relieve_area_jumps();
+        for (int32_t round = 0; round < kFinishRounds; ++round) {
+            const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps();
+            if (!repaired && !polished && !relieved) break;
+        }
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
         return result;
@@ -764,27 +771,39 @@ private:
         bool moved = false;
         const Compass compass;
         const Vec2 old = at(v);
+        const Score start = star_score(v, threshold);
         compass_search<Score>(
-            v, compass, star_score(v, threshold), [&](const Score&) { return star_score(v, threshold); },
+            v, compass, start, [&](const Score&) { return star_score(v, threshold); },
             [](const Score& a, const Score& b) { return a.better_than(b); }, &moved);
-        return moved && (!guard_areas || keeps_areas(v, old));
+        return moved && (!guard_areas || keeps_areas(v, old, [&] { return star_score(v, threshold).better_than(start); }));
     }
 
     // ---- Areas: the contract's neighbour area ratio (design §10), which the corners and edges
     // do not see: a boundary vertex slid for a better corner can leave a sliver beside a
     // full quad. ----
 
-    // Whether v, moved from old to where it is, may stay: else it goes back to old.
-    bool keeps_areas(int32_t v, Vec2 old) {
+    // Whether v, moved from old to where it is, may stay where the areas allow: a jump above
+    // kAreaJump that was not there before is refused, and v pulled back toward old by halves to
+    // the first place that the areas allow and that still beats where v began (`beats`: the
+    // search's goal, measured with v at the place). Else v goes back to old. A search's best
+    // place is often just past such a jump; its first step usually is not.
+    template <class Beats>
+    bool keeps_areas(int32_t v, Vec2 old, Beats&& beats) {
         const double after = area_jump_round(v);
         if (!(after > kAreaJump)) return true;
-        const Vec2 moved = at(v);
+        const Vec2 found = at(v);
         mesh_.vertices[std::size_t(v)] = old;
         const double before = area_jump_round(v);
         if (after <= before) {
-            mesh_.vertices[std::size_t(v)] = moved;
+            mesh_.vertices[std::size_t(v)] = found;
             return true;
         }
+        for (double f = 0.5; f >= kPullBackLeast; f *= 0.5) {
+            mesh_.vertices[std::size_t(v)] = constrained(v, old + f * (found - old));
+            const double nearer = area_jump_round(v);
+            if ((!(nearer > kAreaJump) || nearer <= before) && beats()) return true;
+        }
+        mesh_.vertices[std::size_t(v)] = old;
         return false;
     }
 
@@ -1025,9 +1044,11 @@ private:
     double largest_size(int32_t v) const { return uniform_size_ > 0 ? uniform_size_ : largest_size_[std::size_t(v)]; }
 
     // What the sweeps left below the repair threshold, optimised a vertex at a time.
-    void repair() {
+    // Returns whether it moved a vertex.
+    bool repair() {
         build_arc_windows();
         measure_below(std::max(options_.repair_below, options_.polish_below));
+        bool any = false;
         for (int32_t pass = 0; pass < 3; ++pass) {
             bool moved = false;
             for (int32_t v = 0; v < int32_t(mesh_.vertices.size()); ++v)
@@ -1035,8 +1056,10 @@ private:
                     refresh_round(v);
                     moved = true;
                 }
+            any = any || moved;
             if (!moved) break;
         }
+        return any;
     }
 
     // The largest least quality of the quads round v, by a compass search of sixteen
@@ -1059,13 +1082,13 @@ private:
         compass.iterations = 80;
         bool moved = false;
         const Vec2 old = at(v);
-        const double best = compass_search<double>(
-            v, compass, start, [&](double so_far) { return try_place(v, so_far + 1e-12); }, better, &moved);
-        if (!moved || !keeps_areas(v, old)) return 0;
-        star_worst(v, -HUGE_VAL);
+        compass_search<double>(v, compass, start, [&](double so_far) { return try_place(v, so_far + 1e-12); }, better,
+                               &moved);
+        if (!moved || !keeps_areas(v, old, [&] { return better(star_worst(v, start), start); })) return 0;
+        const double now = star_worst(v, -HUGE_VAL);
         commit_star();
         touch_round(v);
-        return best - start;
+        return now - start;
     }
 
     // What the polish's search asks of a place: its least quality round v if above t, else any
@@ -1081,8 +1104,9 @@ private:
     // search left it where it was is searched again only once a vertex of its quads has moved
     // (stale_): the same neighbourhood gives the same search. The quads below polish_below are
     // found once (low_), then kept up by the searches' moves (commit_star), not by a pass over
-    // the mesh each time.
-    void polish() {
+    // the mesh each time. Returns whether it moved a vertex.
+    bool polish() {
+        bool gained = false;
         stale_.assign(mesh_.vertices.size(), 1);
         low_.clear();
         for (int32_t q = 0; q < mesh_.quad_count(); ++q)
@@ -1113,16 +1137,19 @@ private:
                 stale_[std::size_t(v)] = g > 0;
                 gain = std::max(gain, g);
             }
+            gained = gained || gain > 0;
             if (gain < 1e-6) break;
         }
+        return gained;
     }
 
     // Area jumps the polish left (it sees no areas): the movable vertices of the quads on either
     // side of a jump above kAreaJump, each moved to lower the largest jump round it while its
     // worst quad stays at or above min(what it was, kAreaKeepQuality); a few passes, until
     // none is left or a pass moves nothing. The mesh is scanned once; after that only the
-    // quads round what moved can have changed.
-    void relieve_area_jumps() {
+    // quads round what moved can have changed. Returns whether it moved a vertex.
+    bool relieve_area_jumps() {
+        bool relieved = false;
         // Two quads across an edge are both round its ends: so only round a vertex whose quads'
         // areas spread wider than kAreaJump can a jump be, and only their vertices are asked.
         const int32_t quads = mesh_.quad_count();
@@ -1149,6 +1176,7 @@ private:
             work_.clear();
             for (int32_t v : next_work_) {
                 if (!relieve_vertex(v)) continue;
+                relieved = true;
                 // What it moved may have moved the jump to a neighbour.
                 for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
                     const int32_t w = neighbour_list_[std::size_t(i)];
@@ -1159,6 +1187,7 @@ private:
         }
         for (int32_t v : work_) mark_[std::size_t(v)] = 0;
         work_.clear();
+        return relieved;
     }
 
     // A compass search of v's place for the least area_jump_round, its worst quad kept as said.
