@@ -180,7 +180,9 @@ typedef struct cb_options {
     cb_progress_fn progress;     /* NULL: no progress reports; default NULL */
     void* progress_user;         /* passed to progress */
     int64_t max_division_nodes;  /* branch-and-bound node limit of the division search, >= 1;
-                                    default 200000. A limit that ends the search gives the best
+                                    default 200000; the search also ends once its best
+                                    divisions have stood for a fortieth of this many nodes.
+                                    A limit that ends the search gives the best
                                     divisions found (CB_DIVISIONS_FEASIBLE), or CB_ERR_STAGE if
                                     it came before any */
     double max_division_seconds; /* > 0: wall-clock limit of that search, likewise; default 0, none */

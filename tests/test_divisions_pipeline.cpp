@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <memory_resource>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "aerofoils.hpp"
 #include "divide/divisions.hpp"
 #include "division_refs.hpp"
 #include "domains.hpp"
@@ -463,4 +466,30 @@ TEST_CASE("divisions pipeline: a thin block between two nearly touching holes co
         for (int32_t s = 0; s < 4; ++s) CHECK(side_sum(*r.layout, *r.divisions, b, s) >= 1);
         CHECK(side_sum(*r.layout, *r.divisions, b, gap[0].direction) == 2);
     }
+}
+
+// A search whose LP bound cannot close the gap ends once its best divisions have stood for a
+// fortieth of the node limit, not at the limit: the issue's reproducer spent all 200,000
+// nodes (52 s) on a bound that rose from 37.6 to 37.9 below its objective of 40.3.
+TEST_CASE("divisions: a search whose best has stood for a fortieth of the node limit ends there") {
+    const std::string path = cbtest::aerofoil_root() + "/tests/data/cases/divisions_infeasible.cbg";
+    std::ifstream in(path, std::ios::binary);
+    REQUIRE_MESSAGE(in.good(), "cannot read " << path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    crossblock::DivisionOptions options;
+    const Run run(text.str(), options);
+    REQUIRE_MESSAGE(run.stage.empty(), run.error);
+    const Divisions& d = *run.divisions;
+    CHECK(d.status == DivisionStatus::feasible);
+    CHECK(d.nodes < options.max_nodes / 20);
+    CHECK(d.bound <= d.objective);
+    // Twice the limit waits twice as long for a better solution, and finds none here.
+    crossblock::DivisionOptions twice;
+    twice.max_nodes = 2 * options.max_nodes;
+    const Run longer(text.str(), twice);
+    REQUIRE(longer.stage.empty());
+    CHECK(longer.divisions->nodes > d.nodes + options.max_nodes / 40 / 2);
+    CHECK(longer.divisions->objective == doctest::Approx(d.objective).epsilon(1e-12));
+    CHECK(longer.divisions->bound >= d.bound);
 }

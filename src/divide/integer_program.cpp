@@ -81,6 +81,7 @@ private:
     std::pmr::vector<uint8_t> is_piece_;   // try_incumbent's per column
     SearchResult result_;
     double incumbent_ = std::numeric_limits<double>::infinity();
+    int64_t incumbent_node_ = 0;  // the node count when incumbent_ was last improved
 };
 
 // An unknown's range at a node: the tightest of the bounds on the path to the root.
@@ -149,6 +150,7 @@ bool Search::try_incumbent(const int64_t* values) {
         if (std::fabs(r) > kIntegral) return false;
     if (z >= incumbent_ - prune_tolerance(incumbent_)) return false;
     incumbent_ = z;
+    incumbent_node_ = result_.nodes;
     result_.value.assign(values, values + p_.unknowns());
     return true;
 }
@@ -184,7 +186,9 @@ SearchResult Search::run() {
     while (!open_.empty()) {
         const OpenNode top = open_.top();
         if (top.bound >= incumbent_ - prune_tolerance(incumbent_)) break;  // best-bound: nothing left can win
-        if ((limits_.max_nodes > 0 && result_.nodes >= limits_.max_nodes) ||
+        const bool stalled = limits_.stall_nodes > 0 && incumbent_ < std::numeric_limits<double>::infinity() &&
+                             result_.nodes - incumbent_node_ >= limits_.stall_nodes;
+        if ((limits_.max_nodes > 0 && result_.nodes >= limits_.max_nodes) || stalled ||
             (limits_.deadline > 0 && steady_seconds() > limits_.deadline)) {
             stopped = true;
             open_bound = top.bound;

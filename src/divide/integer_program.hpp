@@ -32,6 +32,9 @@ struct IntegerProgram {
 
 struct SearchLimits {
     int64_t max_nodes = 0;  // <= 0: none
+    // The search also ends once the best solution has stood for this many nodes (<= 0: never):
+    // where the LP bound cannot close the gap, more nodes only raise the bound a little.
+    int64_t stall_nodes = 0;
     double deadline = 0;    // seconds on steady_clock; <= 0: none
 };
 

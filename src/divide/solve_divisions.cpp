@@ -11,6 +11,13 @@ namespace crossblock {
 
 namespace {
 
+// A component's search ends once its best divisions have stood for this share of the node
+// limit (5,000 nodes of the default 200,000). The reproducer tests/data/cases/
+// divisions_infeasible.cbg found its best before node 100 and then spent 199,000 nodes and
+// 52 s raising the bound from 37.6 to 37.9 of 40.3; of the adversarial seeds 0-599, every
+// search ends within 100 nodes.
+constexpr int64_t kStallShare = 40;
+
 struct UnionFind {
     explicit UnionFind(int32_t n, std::pmr::memory_resource* m) : parent(std::size_t(n), 0, m) {
         std::iota(parent.begin(), parent.end(), 0);
@@ -440,6 +447,7 @@ DivisionSolution solve_divisions(const DivisionProblem& problem, const DivisionO
             }
             SearchLimits limits;
             limits.max_nodes = std::max<int64_t>(1, options.max_nodes - out.nodes);
+            limits.stall_nodes = std::max<int64_t>(1, options.max_nodes / kStallShare);
             limits.deadline = deadline;
             ComponentResult result;
             if (has_candidates) {
