@@ -33,9 +33,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kShortEdge = 0.25;
 // A boundary vertex slides along its arc at most kReach target sizes from its first place,
 // and keeps at least kKeep of its first distance to the vertices before and after it on the
-// arc: a boundary quad never shrinks to a sliver beside its neighbour.
-constexpr double kReach = 1.0;
-constexpr double kKeep = 0.35;
+// arc: a boundary quad never shrinks to a sliver beside its neighbour. Against 1 and 0.35,
+// 2 and 0.2 met the contract on 12 more of the adversarial seeds 0-599 (540) and 15 more of
+// 600-1199 (535), none fewer elsewhere: the grid line from a narrow slit's end to a loop half
+// a size away needs the loop's vertices to gather above it.
+constexpr double kReach = 2.0;
+constexpr double kKeep = 0.2;
 // The repair and the polish make no move that leaves two neighbouring quads' areas (each over
 // its target cell area) further apart than this, unless they were already: just inside the
 // contract's 10 (a tighter guard forbids more good moves than it saves: 8 met the contract
