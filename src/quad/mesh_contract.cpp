@@ -260,9 +260,16 @@ private:
             }
         }
         if (lengths_.empty()) return;
-        std::sort(lengths_.begin(), lengths_.end());
         const std::size_t n = lengths_.size();
-        auto percentile = [&](double p) { return lengths_[std::min(n - 1, std::size_t(p * double(n - 1) + 0.5))]; };
+        // Each percentile by selection, in rising order, each within what the last left above
+        // it: the same values as sorting, in linear time.
+        auto from = lengths_.begin();
+        auto percentile = [&](double p) {
+            const auto at = lengths_.begin() + std::ptrdiff_t(std::min(n - 1, std::size_t(p * double(n - 1) + 0.5)));
+            std::nth_element(from, at, lengths_.end());
+            from = at;
+            return *at;
+        };
         f.edge_length_p05 = percentile(0.05);
         f.edge_length_p50 = percentile(0.5);
         f.edge_length_p95 = percentile(0.95);

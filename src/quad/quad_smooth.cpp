@@ -51,7 +51,8 @@ constexpr int32_t kAreaPasses = 8;
 constexpr double kAreaKeepQuality = 0.4;
 // The repair, the polish and the area relief, run again: each leaves places the others can
 // improve (a vertex the relief moved, a star the polish left once its neighbours moved).
-// Three rounds met the contract on 31 more of the adversarial seeds 0-599 than one, five on 2 more than three.
+// Adversarial seeds 0-599 and 600-1199 meeting the contract: 516 and 502 with one round,
+// 543 and 535 with three, 545 and 535 with five.
 constexpr int32_t kFinishRounds = 3;
 
 class Smoother {
@@ -1102,8 +1103,12 @@ private:
         return star_worst(v, t);
     }
 
-    // Max-min passes: the movable vertices round quads below polish_below, worst first, each
-    // moved to raise the least quality round it; until a pass gains nothing. A vertex whose last
+    // Max-min passes: the movable vertices round quads below polish_below (after the first
+    // pass, below polish_later_below), worst first, each moved to raise the least quality round
+    // it; until a pass gains nothing. The later passes carry the gain along chains of thin quads
+    // to the worst ones; kept on every quad below polish_below, they raised a tenth of a mesh's
+    // quads a little and pushed as many others below it, 50 passes at a time (the E387 in its
+    // box at 0.015 chord: 12,000 vertices a pass, the mesh stage 30 times the field's). A vertex whose last
     // search left it where it was is searched again only once a vertex of its quads has moved
     // (stale_): the same neighbourhood gives the same search. The quads below polish_below are
     // found once (low_), then kept up by the searches' moves (commit_star), not by a pass over
@@ -1116,10 +1121,11 @@ private:
             if (quality_[std::size_t(q)] < options_.polish_below) low_.push_back(q);
         for (int32_t pass = 0; pass < options_.polish_passes; ++pass) {
             if (pass > 0) slide_windows_on();
+            const double below = pass == 0 ? options_.polish_below : options_.polish_later_below;
             std::sort(low_.begin(), low_.end());
             low_.erase(std::unique(low_.begin(), low_.end()), low_.end());
             low_.erase(std::remove_if(low_.begin(), low_.end(),
-                                      [&](int32_t q) { return !(quality_[std::size_t(q)] < options_.polish_below); }),
+                                      [&](int32_t q) { return !(quality_[std::size_t(q)] < below); }),
                        low_.end());
             work_.clear();
             for (int32_t q : low_)
