@@ -1108,9 +1108,9 @@ private:
     // it; until a pass gains nothing. The later passes carry the gain along chains of thin quads
     // to the worst ones; kept on every quad below polish_below, they raised a tenth of a mesh's
     // quads a little and pushed as many others below it, 50 passes at a time (the E387 in its
-    // box at 0.015 chord: 12,000 vertices a pass, the mesh stage 30 times the field's). A vertex whose last
-    // search left it where it was is searched again only once a vertex of its quads has moved
-    // (stale_): the same neighbourhood gives the same search. The quads below polish_below are
+    // box at 0.015 chord: 12,000 vertices a pass, the mesh stage 30 times the field's). A vertex
+    // whose last search left it where it was is searched again only once a vertex of its quads
+    // has moved (stale_): the same neighbourhood gives the same search. The quads below polish_below are
     // found once (low_), then kept up by the searches' moves (commit_star), not by a pass over
     // the mesh each time. Returns whether it moved a vertex.
     bool polish() {
