@@ -49,8 +49,9 @@ constexpr double kPullBackLeast = 1.0 / 16;
 // relieve_area_jumps: its passes, and the worst quad quality it may lower a star to.
 constexpr int32_t kAreaPasses = 8;
 constexpr double kAreaKeepQuality = 0.4;
-// The repair, the polish and the area relief, run again: each leaves places the others can
-// improve (a vertex the relief moved, a star the polish left once its neighbours moved).
+// The repair, the polish and the area relief, run again while a quad is below repair_below:
+// each leaves places the others can improve (a vertex the relief moved, a star the polish
+// left once its neighbours moved).
 // Adversarial seeds 0-599 and 600-1199 meeting the contract: 516 and 502 with one round,
 // 543 and 535 with three, 545 and 535 with five.
 constexpr int32_t kFinishRounds = 3;
@@ -88,6 +89,7 @@ public:
         for (int32_t round = 0; round < kFinishRounds; ++round) {
             const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps();
             if (!repaired && !polished && !relieved) break;
+            if (!any_below(options_.repair_below)) break;
         }
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
@@ -219,6 +221,14 @@ private:
     static bool corner_clears(Vec2 next, Vec2 previous, double next2, double previous2, double t2) {
         const double c = cross(next, previous);
         return c > 0 && c * c >= t2 * next2 * previous2;
+    }
+
+    // Whether a quad's quality is below t, from quality_ as the polish leaves it (exact below
+    // polish_below; t must not be above it).
+    bool any_below(double t) const {
+        for (double q : quality_)
+            if (q < t) return true;
+        return false;
     }
 
     // Whether a quad is inverted, from quality_ as the polish leaves it (exact below

@@ -26,10 +26,11 @@ struct SmoothOptions {
     // below this, worst first, at most polish_passes of them.
     double polish_below = 0.7;
     int32_t polish_passes = 50;
-    // The passes after the first take only the quads below this. On the E387 in its box at
-    // 0.015 chord, 0.7 cost 9.7 s, 0.5 1.0 s and 0.4 0.63 s (the field: 0.31 s); at 0.4 its
-    // mesh at 0.05 chord kept a leading-edge corner of 0.07, which 0.5 raises to 0.4.
-    double polish_later_below = 0.5;
+    // The passes after the first take only the quads below this: what they leave the least
+    // quality of a mesh often is. The E387 in its box at 0.015 chord, mesh stage (field:
+    // 0.31 s): 6.4 s at 0.7, 1.1 s at 0.6, 0.56 s at 0.5; bench/mesh at 1M triangles: least
+    // scaled Jacobian 0.70, 0.60, 0.54 in 909, 805, 786 ms (field 980 ms).
+    double polish_later_below = 0.6;
 };
 
 struct SmoothResult {
