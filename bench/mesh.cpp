@@ -49,6 +49,10 @@
 // mesh / field = 97 / 105 ms = 0.93 at 100k, 878 / 1,077 ms = 0.82 at 1M; by the CLI's report
 // 4.06 / 4.81 s = 0.84 at 4.1M triangles (h 0.0027). The smoother's instructions at 70k
 // triangles: 2.78 G before, 0.41 G after (callgrind).
+// 2026-12-22, `build/bench/mesh 4m`, idle machine: at 731639e mesh / field = 93 / 93 ms,
+// 884 / 970 ms, 4,250 / 4,094 ms (least scaled Jacobian 0.715, 0.700, 0.486); with the
+// finishing rounds and the polish's later passes on the quads below 0.5 (quad_smooth.hpp),
+// 90 / 96 ms = 0.93, 772 / 1,005 ms = 0.77, 4,160 / 4,179 ms = 1.00 (0.710, 0.544, 0.400).
 #include <cerrno>
 #include <chrono>
 #include <cmath>
