@@ -88,8 +88,7 @@ public:
         result.sweeps = smooth();
         for (int32_t round = 0; round < kFinishRounds; ++round) {
             const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps();
-            if (!repaired && !polished && !relieved) break;
-            if (!any_below(options_.repair_below)) break;
+            if ((!repaired && !polished && !relieved) || !any_below(options_.repair_below)) break;
         }
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
@@ -789,7 +788,8 @@ private:
         compass_search<Score>(
             v, compass, start, [&](const Score&) { return star_score(v, threshold); },
             [](const Score& a, const Score& b) { return a.better_than(b); }, &moved);
-        return moved && (!guard_areas || keeps_areas(v, old, [&] { return star_score(v, threshold).better_than(start); }));
+        const auto beats_start = [&] { return star_score(v, threshold).better_than(start); };
+        return moved && (!guard_areas || keeps_areas(v, old, beats_start));
     }
 
     // ---- Areas: the contract's neighbour area ratio (design §10), which the corners and edges
@@ -808,14 +808,14 @@ private:
         const Vec2 found = at(v);
         mesh_.vertices[std::size_t(v)] = old;
         const double before = area_jump_round(v);
-        if (after <= before) {
+        const auto allowed = [&](double jump) { return !(jump > kAreaJump) || jump <= before; };
+        if (allowed(after)) {
             mesh_.vertices[std::size_t(v)] = found;
             return true;
         }
         for (double f = 0.5; f >= kPullBackLeast; f *= 0.5) {
             mesh_.vertices[std::size_t(v)] = constrained(v, old + f * (found - old));
-            const double nearer = area_jump_round(v);
-            if ((!(nearer > kAreaJump) || nearer <= before) && beats()) return true;
+            if (allowed(area_jump_round(v)) && beats()) return true;
         }
         mesh_.vertices[std::size_t(v)] = old;
         return false;
@@ -1120,9 +1120,9 @@ private:
     // quads a little and pushed as many others below it, 50 passes at a time (the E387 in its
     // box at 0.015 chord: 12,000 vertices a pass, the mesh stage 30 times the field's). A vertex
     // whose last search left it where it was is searched again only once a vertex of its quads
-    // has moved (stale_): the same neighbourhood gives the same search. The quads below polish_below are
-    // found once (low_), then kept up by the searches' moves (commit_star), not by a pass over
-    // the mesh each time. Returns whether it moved a vertex.
+    // has moved (stale_): the same neighbourhood gives the same search. The quads below
+    // polish_below are found once (low_), then kept up by the searches' moves (commit_star), not
+    // by a pass over the mesh each time. Returns whether it moved a vertex.
     bool polish() {
         bool gained = false;
         stale_.assign(mesh_.vertices.size(), 1);

@@ -29,7 +29,7 @@ struct SmoothOptions {
     // The passes after the first take only the quads below this: what they leave the least
     // quality of a mesh often is. The E387 in its box at 0.015 chord, mesh stage (field:
     // 0.31 s): 6.4 s at 0.7, 1.1 s at 0.6, 0.56 s at 0.5; the aerofoils at 0.015 chord, median
-    // mesh / field 1.53 at 0.6, 1.32 at 0.5; bench/mesh at 1M triangles: least scaled
+    // mesh / field 1.53 at 0.6, 1.04 at 0.5; bench/mesh at 1M triangles: least scaled
     // Jacobian 0.70, 0.60, 0.54 in 909, 805, 786 ms (field 980 ms).
     double polish_later_below = 0.5;
 };
