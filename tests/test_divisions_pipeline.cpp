@@ -4,15 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <memory_resource>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "aerofoils.hpp"
 #include "divide/divisions.hpp"
 #include "division_refs.hpp"
+#include "file_text.hpp"
 #include "domains.hpp"
 #include "geometry/metric.hpp"
 #include "layout/layout_stage.hpp"
@@ -472,13 +471,9 @@ TEST_CASE("divisions pipeline: a thin block between two nearly touching holes co
 // fortieth of the node limit, not at the limit: the issue's reproducer spent all 200,000
 // nodes (52 s) on a bound that rose from 37.6 to 37.9 below its objective of 40.3.
 TEST_CASE("divisions: a search whose best has stood for a fortieth of the node limit ends there") {
-    const std::string path = cbtest::aerofoil_root() + "/tests/data/cases/divisions_infeasible.cbg";
-    std::ifstream in(path, std::ios::binary);
-    REQUIRE_MESSAGE(in.good(), "cannot read " << path);
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = cbtest::file_text(cbtest::aerofoil_root() + "/tests/data/cases/divisions_infeasible.cbg");
     crossblock::DivisionOptions options;
-    const Run run(text.str(), options);
+    const Run run(text, options);
     REQUIRE_MESSAGE(run.stage.empty(), run.error);
     const Divisions& d = *run.divisions;
     CHECK(d.status == DivisionStatus::feasible);
@@ -487,7 +482,7 @@ TEST_CASE("divisions: a search whose best has stood for a fortieth of the node l
     // Twice the limit waits twice as long for a better solution, and finds none here.
     crossblock::DivisionOptions twice;
     twice.max_nodes = 2 * options.max_nodes;
-    const Run longer(text.str(), twice);
+    const Run longer(text, twice);
     REQUIRE(longer.stage.empty());
     CHECK(longer.divisions->nodes > d.nodes + options.max_nodes / 40 / 2);
     CHECK(longer.divisions->objective == doctest::Approx(d.objective).epsilon(1e-12));

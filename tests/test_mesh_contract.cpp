@@ -2,14 +2,13 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "adversarial_domains.hpp"
 #include "aerofoils.hpp"
 #include "contract_families.hpp"
 #include "domains.hpp"
+#include "file_text.hpp"
 #include "layout_run.hpp"
 
 namespace {
@@ -79,11 +78,7 @@ TEST_CASE("mesh contract: the issue's reproducers are meshed and keep the contra
     cbtest::FamilyTally t;
     for (const char* name : {"duplicate_nodes", "inverted_after_untangling", "divisions_infeasible", "layout_not_quad"}) {
         const std::string path = cbtest::aerofoil_root() + "/tests/data/cases/" + name + ".cbg";
-        std::ifstream in(path, std::ios::binary);
-        REQUIRE_MESSAGE(in.good(), "cannot read " << path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        cbtest::run_under_contract(name, text.str(), t);
+        cbtest::run_under_contract(name, cbtest::file_text(path), t);
     }
     MESSAGE(t.table("tests/data/cases"));
     CHECK(t.count(cbtest::RunOutcome::ok) == 4);
