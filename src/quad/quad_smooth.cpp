@@ -46,15 +46,21 @@ constexpr double kKeep = 0.2;
 constexpr double kAreaJump = 9.5;
 // keeps_areas pulls a refused place back toward the old one by halves down to this fraction.
 constexpr double kPullBackLeast = 1.0 / 16;
-// relieve_area_jumps: its passes, and the worst quad quality it may lower a star to.
+// relieve_area_jumps: its passes, and the quality it may lower a quad to (none that was lower).
 constexpr int32_t kAreaPasses = 8;
 constexpr double kAreaKeepQuality = 0.4;
+// make_room: the quality it may lower a quad to. The neighbours of a vertex whose better place
+// the areas refused spread the areas round it, so that the next round may take that place:
+// adversarial seeds 0-1199 meeting the contract, 1077 without, 1100 with it (0.4: 1100, 0.8: 1096).
+constexpr double kRoomKeepQuality = 0.6;
 // The repair, the polish and the area relief, run again while a quad is below repair_below:
 // each leaves places the others can improve (a vertex the relief moved, a star the polish
 // left once its neighbours moved).
 // Adversarial seeds 0-599 and 600-1199 meeting the contract: 516 and 502 with one round,
-// 543 and 535 with three, 545 and 535 with five.
-constexpr int32_t kFinishRounds = 3;
+// 543 and 535 with three, 545 and 535 with five (before make_room); with it, 556 and 544 with
+// three rounds, 559 and 549 with six (560 and 547 once the area relief, too, keeps each quad's
+// own floor rather than its star's worst).
+constexpr int32_t kFinishRounds = 6;
 
 class Smoother {
 public:
@@ -62,7 +68,7 @@ public:
              std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), corner_list_(memory),
           neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory),
-          origin_(memory), scratch_windows_(memory), areas_(memory),
+          origin_(memory), scratch_windows_(memory), areas_(memory), floors_(memory), refused_(memory),
           box_start_(memory), boxes_(memory), tensor_(memory), largest_size_(memory), quality_(memory), after_(memory),
           spokes_(memory), wings_(memory), work_(memory), next_work_(memory), inverted_(memory), low_(memory),
           mark_(memory), stale_(memory), was_inverted_(memory), order_(memory) {
@@ -87,8 +93,8 @@ public:
         if (result.inverted_before > 0) untangle();
         result.sweeps = smooth();
         for (int32_t round = 0; round < kFinishRounds; ++round) {
-            const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps();
-            if ((!repaired && !polished && !relieved) || !any_below(options_.repair_below)) break;
+            const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps(), roomed = make_room();
+            if ((!repaired && !polished && !relieved && !roomed) || !any_below(options_.repair_below)) break;
         }
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
@@ -799,8 +805,9 @@ private:
     // Whether v, moved from old to where it is, may stay where the areas allow: a jump above
     // kAreaJump that was not there before is refused, and v pulled back toward old by halves to
     // the first place that the areas allow and that still beats where v began (`beats`: the
-    // search's goal, measured with v at the place). Else v goes back to old. A search's best
-    // place is often just past such a jump; its first step usually is not.
+    // search's goal, measured with v at the place). Else v goes back to old, and is one of the
+    // refused_ that make_room spreads the areas round. A search's best place is often just past
+    // such a jump; its first step usually is not.
     template <class Beats>
     bool keeps_areas(int32_t v, Vec2 old, Beats&& beats) {
         const double after = area_jump_round(v);
@@ -818,6 +825,7 @@ private:
             if (allowed(area_jump_round(v)) && beats()) return true;
         }
         mesh_.vertices[std::size_t(v)] = old;
+        refused_.push_back(v);
         return false;
     }
 
@@ -1194,7 +1202,7 @@ private:
             for (int32_t v : next_work_) mark_[std::size_t(v)] = 0;
             work_.clear();
             for (int32_t v : next_work_) {
-                if (!relieve_vertex(v)) continue;
+                if (!relieve_vertex(v, kAreaKeepQuality)) continue;
                 relieved = true;
                 // What it moved may have moved the jump to a neighbour.
                 for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
@@ -1209,19 +1217,44 @@ private:
         return relieved;
     }
 
-    // A compass search of v's place for the least area_jump_round, its worst quad kept as said.
-    bool relieve_vertex(int32_t v) {
+    // A compass search of v's place for the least area_jump_round, no quad round v lowered
+    // below min(its quality, keep), none that was sound made flat.
+    bool relieve_vertex(int32_t v, double keep) {
         build_star(v, false);
-        const double keep = std::min(star_worst(v, -HUGE_VAL), kAreaKeepQuality);
+        const int32_t first = quad_start_[std::size_t(v)], last = quad_start_[std::size_t(v) + 1];
+        floors_.clear();
+        for (int32_t i = first; i < last; ++i) floors_.push_back(std::min(keep, quad_quality(quad_list_[std::size_t(i)])));
         const auto value = [&]() {
-            const double worst = star_worst(v, -HUGE_VAL);
-            return worst > 0 && worst >= keep ? -area_jump_round(v) : -HUGE_VAL;
+            for (int32_t i = first; i < last; ++i) {
+                const double quality = quad_quality(quad_list_[std::size_t(i)]), floor = floors_[std::size_t(i - first)];
+                if (quality < floor || (!(quality > 0) && floor > 0)) return -HUGE_VAL;
+            }
+            return -area_jump_round(v);
         };
         bool moved = false;
         compass_search<double>(
             v, Compass{}, -area_jump_round(v), [&](double) { return value(); }, [](double a, double b) { return a > b + 1e-9; },
             &moved);
         if (moved) refresh_round(v);
+        return moved;
+    }
+
+    // The edge neighbours of the vertices whose better places the areas refused (refused_),
+    // each moved to lower the largest jump round it (relieve_vertex, kRoomKeepQuality): a sliver
+    // beside a full quad grows and its neighbour shrinks, so that the refused move fits in the
+    // next round (the end quad of a slot that nearly meets a loop: its neighbours along the
+    // strip must move with it). Returns whether it moved a vertex.
+    bool make_room() {
+        std::sort(refused_.begin(), refused_.end());
+        refused_.erase(std::unique(refused_.begin(), refused_.end()), refused_.end());
+        next_work_.assign(refused_.begin(), refused_.end());
+        refused_.clear();
+        bool moved = false;
+        for (int32_t v : next_work_)
+            for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
+                const int32_t w = neighbour_list_[std::size_t(i)];
+                if (movable(w) && relieve_vertex(w, kRoomKeepQuality)) moved = true;
+            }
         return moved;
     }
 
@@ -1270,6 +1303,8 @@ private:
     std::pmr::vector<Origin> origin_;
     std::pmr::vector<Window> scratch_windows_;                  // slide_windows_on: the windows before
     std::pmr::vector<double> areas_;                            // relieve_area_jumps: relative_area per quad
+    std::pmr::vector<double> floors_;                           // relieve_vertex: each quad's least quality
+    std::pmr::vector<int32_t> refused_;                         // keeps_areas: the vertices it sent back
     std::pmr::vector<int32_t> box_start_;                       // per arc: its first run box in boxes_ (-1: none yet)
     std::pmr::vector<std::array<double, 4>> boxes_;             // run_boxes
     std::pmr::vector<std::array<double, 3>> tensor_;            // per vertex: its metric tensor (none when uniform)
