@@ -2512,7 +2512,7 @@ TEST_CASE("capi: the report's layout agrees with the accessors") {
         for (const char* key : {"layout{}", "layout.separatrices", "layout.blocks", "layout.t_junctions",
                                 "layout.spirals_cut", "layout.blocks_valid", "layout.nodes", "layout.arcs",
                                 "layout.withdrawn", "layout.narrow_snaps", "layout.unpinched", "layout.merged_arcs",
-                                "layout.repair_merges", "layout.moved_corners", "layout.snaps_dropped",
+                                "layout.repair_merges", "layout.moved_corners", "layout.snaps_dropped", "layout.trace_step",
                                 "layout.min_corner_angle_deg", "timings_ms.layout", "field{}",
                                 "triangulation{}"})
             CHECK_MESSAGE(j.has(key), key << " missing in " << j.text());

@@ -129,6 +129,7 @@ TEST_CASE("layout pipeline: known shapes give their block counts at two mesh siz
             CHECK(r.layout->repair_merges == 0);
             CHECK(r.layout->moved_corners == 0);
             CHECK_FALSE(r.layout->snaps_dropped);
+            CHECK(r.layout->trace_step == crossblock::SeparatrixOptions{}.step);
         }
     }
 }
@@ -152,7 +153,8 @@ TEST_CASE("layout pipeline: rotated and scaled copies of the known shapes give t
 TEST_CASE("layout pipeline: 500 seeded random domains with holes and features give valid layouts") {
     cbtest::Rng rng(777);
     int32_t runs = 0, failed = 0, invalid = 0, spirals = 0;
-    int64_t blocks = 0, lines = 0, withdrawn = 0, snaps = 0, t_junctions = 0, repairs = 0, moved = 0, dropped = 0;
+    int64_t blocks = 0, lines = 0, withdrawn = 0, snaps = 0, t_junctions = 0, repairs = 0, moved = 0, dropped = 0,
+            retraced = 0;
     double min_corner = kPi;
     std::string first_failure, first_problem;
     for (int k = 0; k < 500; ++k) {
@@ -181,20 +183,38 @@ TEST_CASE("layout pipeline: 500 seeded random domains with holes and features gi
         repairs += l.repair_merges;
         moved += l.moved_corners;
         dropped += l.snaps_dropped;
+        retraced += l.trace_step != crossblock::SeparatrixOptions{}.step;
         if (!l.blocks.empty()) min_corner = std::min(min_corner, l.min_corner_angle);
     }
     MESSAGE(runs << " random domains: " << runs - failed << " layouts, " << blocks << " blocks, " << lines
                  << " separatrices (" << withdrawn << " withdrawn, " << snaps << " narrow snaps, " << t_junctions
                  << " T-junctions); repairs: " << repairs << " merges, " << moved
-                 << " moved corners; " << dropped << " built again without narrow snaps; smallest block corner " << min_corner * 180 / kPi << " degrees");
+                 << " moved corners; " << dropped << " built again without narrow snaps, " << retraced
+                 << " at another trace step; smallest block corner " << min_corner * 180 / kPi << " degrees");
     if (!first_failure.empty()) MESSAGE(first_failure);
     if (!first_problem.empty()) MESSAGE(first_problem);
     // Never an invalid layout: a layout keeps every promise, or the stage fails naming the block.
     CHECK(invalid == 0);
     CHECK(spirals == 0);
     CHECK(failed == 0);
-    // The fallback without narrow snaps is the exception.
+    // The fallbacks without narrow snaps and at other steps are the exception.
     CHECK(dropped * 50 <= runs);
+    CHECK(retraced * 50 <= runs);
+}
+
+// Adversarial seeds whose traces at the first step leave a face of three corners beside one of
+// five (docs/layout.md, "Other trace steps"): a step that is not the first says the first failed,
+// for compute_layout returns the first layout that is valid.
+TEST_CASE("layout pipeline: layouts that fail at the first trace step are traced again at others") {
+    for (uint64_t seed : {106, 136, 146, 363}) {
+        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
+        CAPTURE(d.name);
+        Run r(d.text);
+        REQUIRE_MESSAGE(r.error.empty(), r.error);
+        CHECK(problems(*r.layout, r.domain.area) == "");
+        CHECK(r.layout->trace_step != crossblock::SeparatrixOptions{}.step);
+        CHECK(r.layout->trace_step > 0);
+    }
 }
 
 TEST_CASE("layout pipeline: the same input gives the same layout, bit for bit") {

@@ -154,6 +154,7 @@ void write_layout(const Layout& l, JsonWriter& json) {
     json.integer("repair_merges", l.repair_merges);
     json.integer("moved_corners", l.moved_corners);
     json.boolean("snaps_dropped", l.snaps_dropped);
+    json.number("trace_step", l.trace_step);
     json.number("min_corner_angle_deg", l.min_corner_angle * 180 / kPi);
     json.end_object();
 }

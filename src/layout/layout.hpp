@@ -77,6 +77,7 @@ struct Layout {
     int32_t moved_corners = 0; // corners moved between faces of too many and too few (layout/move_corners.hpp)
     double min_corner_angle = 0;  // radians: the smallest block corner, as drawn (a quality figure)
     bool snaps_dropped = false; // built from traces without narrow-block snaps (layout/layout_stage.hpp)
+    double trace_step = 0;      // the SeparatrixOptions::step it was traced with (layout/layout_stage.hpp)
     bool blocks_valid = false; // every block four-cornered and simply connected, areas summing to the domain's
 };
 
