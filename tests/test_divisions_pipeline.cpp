@@ -115,7 +115,8 @@ std::string problems(const Layout& l, const Divisions& d, const Metric& metric, 
     for (std::size_t e = 0; e < arcs; ++e)
         if (l.arcs[e].kind == ArcKind::boundary) loop_round[std::size_t(l.arcs[e].ref)] += d.target[e];
     // The lower bounds, by the rules of divisions.hpp: only an arc under half a division may
-    // collapse, and of the loops' and features' arcs only one that is not between two corners
+    // collapse, never one from a singular point to the input, and of the loops' and features'
+    // arcs only one that is not between two corners
     // nor on a loop under three target sizes round; a feature all of whose arcs could collapse
     // keeps its longest.
     std::vector<int32_t> lowers(arcs, 0);
@@ -131,7 +132,13 @@ std::string problems(const Layout& l, const Divisions& d, const Metric& metric, 
                    l.nodes[std::size_t(node)].kind == crossblock::NodeKind::landing;
         };
         const bool spans_gap = !loop && on_input(l.arcs[e].from) && on_input(l.arcs[e].to);
-        lowers[e] = ref >= 0.5 || ((across_input[e] || spans_gap) && ref >= 0.1) || (loop && (corners || whole)) ? 1 : 0;
+        auto singular = [&](int32_t node) { return l.nodes[std::size_t(node)].kind == crossblock::NodeKind::singularity; };
+        const bool singular_to_input = !loop && ((singular(l.arcs[e].from) && on_input(l.arcs[e].to)) ||
+                                                 (singular(l.arcs[e].to) && on_input(l.arcs[e].from)));
+        lowers[e] = ref >= 0.5 || ((across_input[e] || spans_gap) && ref >= 0.1) || singular_to_input ||
+                            (loop && (corners || whole))
+                        ? 1
+                        : 0;
     }
     for (std::size_t e = 0; e < arcs; ++e) {
         if (l.arcs[e].kind != ArcKind::feature) continue;

@@ -14,7 +14,7 @@
 namespace {
 
 // Today's counts of domains that meet the contract (see the test cases' comment).
-constexpr int32_t kAdversarialOk = 190;
+constexpr int32_t kAdversarialOk = 191;
 constexpr int32_t kAerofoilOk = 12;
 
 cbtest::FamilyTally adversarial_slice(uint64_t first, int32_t count) {

@@ -46,15 +46,25 @@ bool on_input(const LayoutNode& node) { return node.kind == NodeKind::corner || 
 
 // Whether an arc may get no division: an interior arc below half a division, unless both its
 // ends are on the input and a tenth of a division apart or more (a collapse would merge them,
-// two pieces of the input); a loop or feature arc too (a landing beside a corner or another
-// landing: the thin block between its separatrix and the loop collapses onto the loop), but
-// not one between two corners (the input's own segment, however short) nor a whole loop.
+// two pieces of the input), or it runs from a singular point to the input; a loop or feature
+// arc too (a landing beside a corner or another landing: the thin block between its separatrix
+// and the loop collapses onto the loop), but not one between two corners (the input's own
+// segment, however short) nor a whole loop.
+// A singular point merged into its landing or corner is a mesh vertex fixed on the loop with
+// the quads of a point inside round it: the loop's 180° shared three or five ways beside
+// vertices that cannot move, often flat. Kept a division off the loop, it is a vertex the
+// smoother moves inward. Adversarial seeds 0-1199 meeting the contract: 1118 with the
+// collapse, 1125 without; the first generator's 300: 288, 292.
 bool collapsible(const Layout& layout, int32_t e, double target) {
     if (!(target < kCollapsibleTarget)) return false;
     const LayoutArc& a = layout.arcs[std::size_t(e)];
     const LayoutNode& from = layout.nodes[std::size_t(a.from)];
     const LayoutNode& to = layout.nodes[std::size_t(a.to)];
-    if (a.kind == ArcKind::interior) return !(on_input(from) && on_input(to)) || target < kMergeableGap;
+    if (a.kind == ArcKind::interior) {
+        const bool singular_to_input = (from.kind == NodeKind::singularity && on_input(to)) ||
+                                       (to.kind == NodeKind::singularity && on_input(from));
+        return !singular_to_input && (!(on_input(from) && on_input(to)) || target < kMergeableGap);
+    }
     if (a.from == a.to) return false;
     return from.kind != NodeKind::corner || to.kind != NodeKind::corner;
 }

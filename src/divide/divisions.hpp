@@ -36,7 +36,8 @@ double arc_target(const Layout& layout, int32_t arc, const Metric& metric);
 
 // The problem of a layout: one unknown per arc with its target, >= 0 where the arc may
 // collapse (below half a division: an interior arc not joining two pieces of the input a tenth
-// of a division apart or more, or a loop or feature arc from a landing; never every arc of a
+// of a division apart or more nor a singular point to the input, or a loop or feature arc from
+// a landing; never every arc of a
 // feature, nor those of a loop under three divisions round, nor across a gap between two
 // pieces of the input a tenth of a division wide or more), else >= 1, and at most the sum over
 // all arcs of max(target, 1), rounded up: the solver needs every unknown boxed, and no optimum
