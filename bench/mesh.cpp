@@ -53,6 +53,12 @@
 // 884 / 970 ms, 4,250 / 4,094 ms (least scaled Jacobian 0.715, 0.700, 0.486); with the
 // finishing rounds and the polish's later passes on the quads below 0.5 (quad_smooth.hpp),
 // 90 / 96 ms = 0.93, 772 / 1,005 ms = 0.77, 4,160 / 4,179 ms = 1.00 (0.710, 0.544, 0.400).
+// Later that day, two runs each back to back at 4M: d0bbeff 4,266 / 4,074 and 4,283 / 4,148
+// ms (1.05, 1.03: the 1.00 above was a lucky run). The contract's close-vertex bins holding
+// their members' cells (2 x 2 cells looked into, not 3 x 3, each a run of memory) and the
+// smoother measuring an arc vertex's place along its arc again only once it has moved: 90 /
+// 94 ms = 0.96, 771 / 967 ms = 0.80, 3,755 / 4,105 ms = 0.91 (3,581 / 4,129 = 0.87 in the
+// other run); the same meshes, bit for bit.
 #include <cerrno>
 #include <chrono>
 #include <cmath>

@@ -232,6 +232,7 @@ private:
     // Every edge once: its metric length, into the distribution and onto its quads' sides.
     void measure_edges() {
         quad_edge_length_.assign(mesh_.quads.size(), 0);
+        lengths_.reserve(mesh_.quads.size() / 2 + mesh_.vertices.size());  // edges: 2 per quad, and the boundary's
         MeshFigures& f = result_.figures;
         f.min_edge_metric_length = HUGE_VAL;
         const std::size_t nv = mesh_.vertices.size();
@@ -341,8 +342,11 @@ private:
         }
     }
 
-    // Vertices joined by no edge yet closer than the limit: binned in cells as wide as the
-    // longest such distance can be, each compared with those of its own and the 8 cells round.
+    // Vertices joined by no edge yet closer than the limit: binned in cells twice as wide as
+    // the longest such distance can be, each compared with those of the 2 x 2 cells nearest it
+    // (they hold the disc of that radius round it). A bin keeps its members' cells beside
+    // them, so that a look into a bin reads one run of memory: with millions of vertices the
+    // bins' random reads were the check's cost.
     void find_close_vertices() {
         const std::size_t nv = mesh_.vertices.size();
         double reach = 0;
@@ -359,32 +363,41 @@ private:
         if (!(reach > 0) || nv < 2) return;
         std::size_t buckets = 1;
         while (buckets < 2 * nv) buckets *= 2;
-        std::pmr::vector<int32_t> start(buckets + 1, 0, memory_), members(nv, 0, memory_);
-        std::pmr::vector<int64_t> cell_x(nv, 0, memory_), cell_y(nv, 0, memory_);
+        struct Binned {
+            int64_t x, y;  // the cell
+            int32_t v;
+        };
+        std::pmr::vector<int32_t> start(buckets + 1, 0, memory_);
+        std::pmr::vector<Binned> members(nv, Binned{0, 0, 0}, memory_), cell_of(nv, Binned{0, 0, 0}, memory_);
+        const double width = 2 * reach;
         auto cell = [&](double x) {
-            const double c = std::floor(x / reach);
+            const double c = std::floor(x / width);
             return int64_t(std::max(-4e18, std::min(4e18, c)));
         };
+        // Towards the nearer neighbour cell: -1 in the cell's lower half, else +1.
+        auto side = [&](double x, int64_t c) { return x - double(c) * width < reach ? -1 : 1; };
         auto bucket = [&](int64_t x, int64_t y) {
             uint64_t h = uint64_t(x) * 0x9E3779B97F4A7C15ull ^ (uint64_t(y) + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
             return std::size_t((h ^ (h >> 29)) & (buckets - 1));
         };
         for (std::size_t v = 0; v < nv; ++v) {
-            cell_x[v] = cell(at(int32_t(v)).x), cell_y[v] = cell(at(int32_t(v)).y);
-            ++start[bucket(cell_x[v], cell_y[v]) + 1];
+            const Vec2 p = at(int32_t(v));
+            cell_of[v] = {cell(p.x), cell(p.y), int32_t(v)};
+            ++start[bucket(cell_of[v].x, cell_of[v].y) + 1];
         }
         for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
         std::pmr::vector<int32_t> fill(start.begin(), start.end() - 1, memory_);
-        for (std::size_t v = 0; v < nv; ++v) members[std::size_t(fill[bucket(cell_x[v], cell_y[v])]++)] = int32_t(v);
+        for (std::size_t v = 0; v < nv; ++v) members[std::size_t(fill[bucket(cell_of[v].x, cell_of[v].y)]++)] = cell_of[v];
         for (std::size_t u = 0; u < nv; ++u) {
-            for (int64_t dx = -1; dx <= 1; ++dx)
-                for (int64_t dy = -1; dy <= 1; ++dy) {
-                    const int64_t x = cell_x[u] + dx, y = cell_y[u] + dy;
+            const Binned& c = cell_of[u];
+            const int64_t sx = side(at(int32_t(u)).x, c.x), sy = side(at(int32_t(u)).y, c.y);
+            for (int64_t x : {c.x, c.x + sx})
+                for (int64_t y : {c.y, c.y + sy}) {
                     const std::size_t b = bucket(x, y);
                     for (int32_t i = start[b]; i < start[b + 1]; ++i) {
-                        const int32_t v = members[std::size_t(i)];
-                        if (v <= int32_t(u) || cell_x[std::size_t(v)] != x || cell_y[std::size_t(v)] != y) continue;
-                        compare_vertices(int32_t(u), v, reach);
+                        const Binned& m = members[std::size_t(i)];
+                        if (m.v <= int32_t(u) || m.x != x || m.y != y) continue;
+                        compare_vertices(int32_t(u), m.v, reach);
                     }
                 }
         }

@@ -67,7 +67,7 @@ public:
     Smoother(QuadMesh& mesh, const Layout& layout, const Metric& metric, const SmoothOptions& options,
              std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), corner_list_(memory),
-          neighbour_start_(memory), neighbour_list_(memory), along_(memory), window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory),
+          neighbour_start_(memory), neighbour_list_(memory), along_(memory), parameter_(memory), parameter_place_(memory), window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory),
           origin_(memory), scratch_windows_(memory), areas_(memory), floors_(memory), refused_(memory),
           box_start_(memory), boxes_(memory), tensor_(memory), largest_size_(memory), quality_(memory), after_(memory),
           spokes_(memory), wings_(memory), work_(memory), next_work_(memory), inverted_(memory), low_(memory),
@@ -532,7 +532,7 @@ private:
         for (int32_t v = 0; v < int32_t(n); ++v) {
             if (mesh_.vertex_kind[std::size_t(v)] != VertexKind::on_arc) continue;
             const int32_t e = mesh_.vertex_ref[std::size_t(v)];
-            entries.push_back({{e, nearest_on_whole_arc(e, at(v), nullptr)}, v});
+            entries.push_back({{e, arc_parameter(v)}, v});
             for (int32_t i = neighbour_start_[std::size_t(v)]; i < neighbour_start_[std::size_t(v) + 1]; ++i) {
                 const int32_t u = neighbour_list_[std::size_t(i)];
                 if (mesh_.vertex_kind[std::size_t(u)] != VertexKind::fixed) continue;
@@ -568,6 +568,18 @@ private:
             windows_.push_back(w);
             window_vertex_.push_back(v);
         }
+    }
+
+    // Where on_arc vertex v lies along its arc (nearest_on_whole_arc), measured again only once
+    // it has moved: the windows are rebuilt every polish pass, and most vertices stay put.
+    double arc_parameter(int32_t v) {
+        if (parameter_place_.empty()) parameter_place_.assign(mesh_.vertices.size(), Vec2{HUGE_VAL, HUGE_VAL});
+        if (parameter_.empty()) parameter_.assign(mesh_.vertices.size(), 0);
+        if (!(parameter_place_[std::size_t(v)] == at(v))) {
+            parameter_[std::size_t(v)] = nearest_on_whole_arc(mesh_.vertex_ref[std::size_t(v)], at(v), nullptr);
+            parameter_place_[std::size_t(v)] = at(v);
+        }
+        return parameter_[std::size_t(v)];
     }
 
     // The smaller target size at v (its metric tensor's larger eigenvalue, inverted).
@@ -1284,6 +1296,8 @@ private:
     std::pmr::vector<int8_t> corner_list_;                      // ... and its corner in each (-1: it is twice in the quad)
     std::pmr::vector<int32_t> neighbour_start_, neighbour_list_;  // vertex -> edge neighbours
     std::pmr::vector<double> along_;                            // per Layout point: arc length from its arc's start
+    std::pmr::vector<double> parameter_;                        // arc_parameter: per vertex, its arc length along its arc
+    std::pmr::vector<Vec2> parameter_place_;                    // ... and where it stood when that was measured
     // An on_arc vertex's window: the arc lengths it may slide between, and the piece of its arc
     // where lo falls. Kept for the on_arc vertices only (window_of_: its index, or -1), a small
     // share of them, as touching fresh memory is no cheaper than the work done in it.
