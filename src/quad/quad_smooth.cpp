@@ -61,6 +61,12 @@ constexpr double kRoomKeepQuality = 0.6;
 // three rounds, 559 and 549 with six (560 and 547 once the area relief, too, keeps each quad's
 // own floor rather than its star's worst).
 constexpr int32_t kFinishRounds = 6;
+// A round after the first only while the quads below repair_below are a few a round can mend:
+// at most this share of the mesh's quads, or this many. Where a fifth of the quads are that
+// bad (a block's grid folded through the S1223's annulus at 0.015 chord: 20,000 of 105,000),
+// each round's polish cost 6-9 s and lifted 1-2 % of them.
+constexpr double kRoundsBelowShare = 0.01;
+constexpr int32_t kRoundsBelowLeast = 64;
 
 class Smoother {
 public:
@@ -94,7 +100,7 @@ public:
         result.sweeps = smooth();
         for (int32_t round = 0; round < kFinishRounds; ++round) {
             const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps(), roomed = make_room();
-            if ((!repaired && !polished && !relieved && !roomed) || !any_below(options_.repair_below)) break;
+            if ((!repaired && !polished && !relieved && !roomed) || !few_below(options_.repair_below)) break;
         }
         if (any_inverted()) untangle();
         for (int32_t q : was_inverted_) result.untangled += quad_jacobian(q) > 0;
@@ -230,10 +236,10 @@ private:
 
     // Whether a quad's quality is below t, from quality_ as the polish leaves it (exact below
     // polish_below; t must not be above it).
-    bool any_below(double t) const {
-        for (double q : quality_)
-            if (q < t) return true;
-        return false;
+    // Whether some quads are below t, and no more than kRoundsBelowShare of them (or kRoundsBelowLeast).
+    bool few_below(double t) const {
+        const auto below = std::count_if(quality_.begin(), quality_.end(), [&](double q) { return q < t; });
+        return below > 0 && double(below) <= std::max(double(kRoundsBelowLeast), kRoundsBelowShare * double(quality_.size()));
     }
 
     // Whether a quad is inverted, from quality_ as the polish leaves it (exact below
