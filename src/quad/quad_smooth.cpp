@@ -99,7 +99,13 @@ public:
         if (result.inverted_before > 0) untangle();
         result.sweeps = smooth();
         for (int32_t round = 0; round < kFinishRounds; ++round) {
-            const bool repaired = repair(), polished = polish(), relieved = relieve_area_jumps(), roomed = make_room();
+            // The rounds after the first are for the quads below repair_below: their polish's
+            // later passes take only those (30P30N in its box at 0.015 chord, one quad below
+            // 0.4 at its slat's trailing edge: 50 passes over 1,000 quads below 0.5 each round,
+            // the mesh stage 5.7 times the field; adversarial seeds 0-1199 keeping the
+            // contract: 1125 polishing below 0.5 in every round, 1124 so).
+            const double later_below = round == 0 ? options_.polish_later_below : options_.repair_below;
+            const bool repaired = repair(), polished = polish(later_below), relieved = relieve_area_jumps(), roomed = make_room();
             if ((!repaired && !polished && !relieved && !roomed) || !few_below(options_.repair_below)) break;
         }
         if (any_inverted()) untangle();
@@ -1140,7 +1146,7 @@ private:
     }
 
     // Max-min passes: the movable vertices round quads below polish_below (after the first
-    // pass, below polish_later_below), worst first, each moved to raise the least quality round
+    // pass, below later_below), worst first, each moved to raise the least quality round
     // it; until a pass gains nothing. The later passes carry the gain along chains of thin quads
     // to the worst ones; kept on every quad below polish_below, they raised a tenth of a mesh's
     // quads a little and pushed as many others below it, 50 passes at a time (the E387 in its
@@ -1149,7 +1155,7 @@ private:
     // has moved (stale_): the same neighbourhood gives the same search. The quads below
     // polish_below are found once (low_), then kept up by the searches' moves (commit_star), not
     // by a pass over the mesh each time. Returns whether it moved a vertex.
-    bool polish() {
+    bool polish(double later_below) {
         bool gained = false;
         stale_.assign(mesh_.vertices.size(), 1);
         low_.clear();
@@ -1157,7 +1163,7 @@ private:
             if (quality_[std::size_t(q)] < options_.polish_below) low_.push_back(q);
         for (int32_t pass = 0; pass < options_.polish_passes; ++pass) {
             if (pass > 0) slide_windows_on();
-            const double below = pass == 0 ? options_.polish_below : options_.polish_later_below;
+            const double below = pass == 0 ? options_.polish_below : later_below;
             std::sort(low_.begin(), low_.end());
             low_.erase(std::unique(low_.begin(), low_.end()), low_.end());
             low_.erase(std::remove_if(low_.begin(), low_.end(),

@@ -26,7 +26,8 @@ struct SmoothOptions {
     // below this, worst first, at most polish_passes of them.
     double polish_below = 0.7;
     int32_t polish_passes = 50;
-    // The passes after the first take only the quads below this: what they leave the least
+    // The passes after the first take only the quads below this (in the smoother's finishing
+    // rounds after the first, only those below repair_below): what they leave the least
     // quality of a mesh often is. The E387 in its box at 0.015 chord, mesh stage (field:
     // 0.31 s): 6.4 s at 0.7, 1.1 s at 0.6, 0.56 s at 0.5; the aerofoils at 0.015 chord, median
     // mesh / field 1.53 at 0.6, 1.04 at 0.5; bench/mesh at 1M triangles: least scaled
