@@ -72,6 +72,20 @@ TEST_CASE("mesh contract: the soak's findings are refused or kept, never returne
     CHECK(t.count(cbtest::RunOutcome::other_stage) == 0);
 }
 
+// Separatrices that landed within a size of a corner, on loop arcs of more divisions than that
+// room holds (a block side of three divisions in a fifteenth of a size: edges of a fiftieth):
+// the landings move along their loops (mesh_stage.cpp, spread_landings), and the meshes keep
+// the contract. Each had a quad edge under 1/20 of its size before.
+TEST_CASE("mesh contract: a landing beside a corner moves off it, and the mesh keeps the contract") {
+    cbtest::FamilyTally t;
+    for (uint64_t seed : {423u, 747u, 812u}) {
+        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
+        cbtest::run_under_contract(d.name, d.text, t);
+    }
+    MESSAGE(t.table("adversarial seeds 423, 747, 812"));
+    CHECK(t.count(cbtest::RunOutcome::ok) == 3);
+}
+
 // The issue's four reproducers, one of each failure class found outside the suite
 // (tests/data/cases/README.md): each is meshed and keeps the contract.
 TEST_CASE("mesh contract: the issue's reproducers are meshed and keep the contract") {

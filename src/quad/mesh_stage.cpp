@@ -14,6 +14,12 @@ namespace {
 
 double distance(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
+// spread_landings: the spacing (target sizes) a landing's short arc is given, the room (target
+// sizes) below which an arc counts as short, and how far into either arc a landing may go.
+constexpr double kSpreadSpacing = 0.3;
+constexpr double kSpreadReach = 1.0;
+constexpr double kSpreadStay = 0.9;
+
 int32_t find_root(std::pmr::vector<int32_t>& parent, int32_t v) {
     while (parent[std::size_t(v)] != v) {
         parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
@@ -43,6 +49,7 @@ public:
     MeshBuilder(const Layout& layout, const Divisions& divisions, const Metric& metric, std::pmr::memory_resource* memory)
         : layout_(layout), divisions_(divisions), metric_(metric), memory_(memory), proto_at_(memory), proto_kind_(memory),
           proto_ref_(memory), arc_first_(memory), parent_(memory), final_id_(memory), lengths_(memory),
+          slide_arcs_(memory), extend_(memory), arc_length_(memory),
           side_(4, memory), rotated_(4, memory), line_(11, memory) {}
 
     QuadMesh build() {
@@ -98,6 +105,7 @@ private:
                 proto_kind_[std::size_t(a.to)] = VertexKind::fixed;
             }
         let_landings_slide();
+        spread_landings();
         arc_first_.resize(layout_.arcs.size());
         for (int32_t e = 0; e < int32_t(layout_.arcs.size()); ++e) {
             arc_first_[std::size_t(e)] = int32_t(proto_at_.size());
@@ -123,6 +131,7 @@ private:
                 ++c;
             }
         }
+        slide_arcs_.assign(2 * nodes, -1);
         for (std::size_t v = 0; v < nodes; ++v) {
             if (layout_.nodes[v].kind != NodeKind::landing || count[v] != 2) continue;
             const LayoutArc& a = layout_.arcs[std::size_t(first[v])];
@@ -133,10 +142,85 @@ private:
                                       ? first[v] : second[v];
             proto_kind_[v] = VertexKind::on_arc;
             proto_ref_[v] = along;
+            slide_arcs_[2 * v] = first[v];
+            slide_arcs_[2 * v + 1] = second[v];
         }
     }
 
-    // Points 1 .. n - 1 of an arc at equal steps of metric length along its polyline.
+    // The metric length of an arc's polyline (its plain length where that is none).
+    double arc_length(int32_t arc) {
+        if (arc_length_.empty()) arc_length_.assign(layout_.arcs.size(), -1);
+        double& length = arc_length_[std::size_t(arc)];
+        if (length >= 0) return length;
+        const LayoutArc& a = layout_.arcs[std::size_t(arc)];
+        const Vec2* p = layout_.points.data() + a.first;
+        double metric = 0, plain = 0;
+        for (int32_t i = 0; i + 1 < a.count; ++i) metric += metric_.length(p[i], p[i + 1]), plain += distance(p[i], p[i + 1]);
+        return length = metric > 0 ? metric : plain;
+    }
+
+    // The point of an arc's polyline a metric length `at` from its first point (clamped).
+    Vec2 point_along(int32_t arc, double at) const {
+        const LayoutArc& a = layout_.arcs[std::size_t(arc)];
+        const Vec2* p = layout_.points.data() + a.first;
+        double run = 0;
+        for (int32_t i = 0; i + 1 < a.count; ++i) {
+            const double piece = metric_.length(p[i], p[i + 1]);
+            if (run + piece >= at && piece > 0) return p[i] + std::max(0.0, (at - run) / piece) * (p[i + 1] - p[i]);
+            run += piece;
+        }
+        return p[a.count - 1];
+    }
+
+    // The point a metric length d from node `node` along arc `arc` (one of whose ends it is).
+    Vec2 from_node(int32_t arc, int32_t node, double d) {
+        return layout_.arcs[std::size_t(arc)].from == node ? point_along(arc, d) : point_along(arc, arc_length(arc) - d);
+    }
+
+    // The other loop arc of the sliding landing at `node`.
+    int32_t beyond(int32_t arc, int32_t node) const {
+        const int32_t a = slide_arcs_[2 * std::size_t(node)], b = slide_arcs_[2 * std::size_t(node) + 1];
+        return a == arc ? b : a;
+    }
+
+    // A landing a separatrix left within a size of a corner or of another landing, on an arc
+    // of more divisions than that room holds (a block side of three divisions in a fifteenth
+    // of a size beside a corner, adversarial seed 423), moves along the loop away from that
+    // end until the short arc's spacing is kSpreadSpacing, or both arcs' spacings are equal if
+    // that is nearer: design §10 wants no layout node that close where the divisions do not
+    // say so, and the smoother cannot slide an arc's own vertices off its polyline. Landings
+    // go in node order, each with the arcs as the ones before left them (extend_), and stay
+    // within their two arcs. The separatrix's vertices are free and follow in the smoothing.
+    // Adversarial seeds 0-1199 keeping the contract: 1124 without, 1136 with (spacing 0.25:
+    // 1131, 0.35: 1129; every short arc, not only those under a size: 1135, and the S1223 in
+    // its box at 0.03 chord broke, a landing moved 6.5 sizes along its aerofoil); the first
+    // generator's 300: 292, 296.
+    void spread_landings() {
+        extend_.assign(2 * layout_.arcs.size(), 0);
+        for (int32_t v = 0; v < int32_t(layout_.nodes.size()); ++v) {
+            const int32_t a = slide_arcs_[2 * std::size_t(v)], b = slide_arcs_[2 * std::size_t(v) + 1];
+            if (a < 0) continue;
+            const std::size_t at_a = 2 * std::size_t(a) + (layout_.arcs[std::size_t(a)].from == v ? 0 : 1);
+            const std::size_t at_b = 2 * std::size_t(b) + (layout_.arcs[std::size_t(b)].from == v ? 0 : 1);
+            const double far_a = extend_[at_a ^ 1], far_b = extend_[at_b ^ 1];  // what the far ends' landings did
+            const double span_a = arc_length(a) + far_a, span_b = arc_length(b) + far_b;
+            const double na = arc_n(a), nb = arc_n(b);
+            const bool a_short = span_a / na < span_b / nb;
+            if (std::min(span_a / na, span_b / nb) >= kSpreadSpacing || (a_short ? span_a : span_b) >= kSpreadReach) continue;
+            const double equal = (span_a + span_b) * na / (na + nb) - span_a;  // the shift into b that evens them
+            double shift = a_short ? std::min(equal, kSpreadSpacing * na - span_a) : std::max(equal, span_b - kSpreadSpacing * nb);
+            shift = std::max(-kSpreadStay * (arc_length(a) + std::min(0.0, far_a)),
+                             std::min(shift, kSpreadStay * (arc_length(b) + std::min(0.0, far_b))));
+            extend_[at_a] += shift;
+            extend_[at_b] -= shift;
+            proto_at_[std::size_t(v)] = shift >= 0 ? from_node(b, v, shift) : from_node(a, v, -shift);
+            proto_ref_[std::size_t(v)] = shift >= 0 ? b : a;
+        }
+    }
+
+    // Points 1 .. n - 1 of an arc at equal steps of metric length along its polyline, or along
+    // the span a moved landing left it (spread_landings: past an end onto the next arc of the
+    // loop, each such point sliding on that arc, or short of it).
     void place_arc_points(int32_t arc) {
         const LayoutArc& a = layout_.arcs[std::size_t(arc)];
         const int32_t n = arc_n(arc);
@@ -155,10 +239,20 @@ private:
         }
         const VertexKind kind = a.kind == ArcKind::interior ? VertexKind::interior : VertexKind::on_arc;
         const int32_t ref = a.kind == ArcKind::interior ? -1 : arc;
+        const double before = extend_.empty() ? 0 : extend_[2 * std::size_t(arc)], after = extend_.empty() ? 0 : extend_[2 * std::size_t(arc) + 1];
+        const double span = total + before + after;
         int32_t piece = 0;
         double run = 0;  // metric length before piece
         for (int32_t k = 1; k < n; ++k) {
-            const double wanted = total * double(k) / double(n);
+            const double wanted = span * double(k) / double(n) - before;
+            if (wanted < 0 || wanted > total) {
+                // Beyond an end that a landing left: on the arc past it.
+                const int32_t node = wanted < 0 ? a.from : a.to, next = beyond(arc, node);
+                proto_at_.push_back(from_node(next, node, wanted < 0 ? -wanted : wanted - total));
+                proto_kind_.push_back(kind);
+                proto_ref_.push_back(next);
+                continue;
+            }
             while (piece + 2 < a.count && run + lengths_[std::size_t(piece)] < wanted) run += lengths_[std::size_t(piece++)];
             const double piece_length = a.count > 1 ? lengths_[std::size_t(piece)] : 0;
             double t = piece_length > 0 ? (wanted - run) / piece_length : 0;
@@ -588,6 +682,9 @@ private:
     std::pmr::vector<int32_t> parent_;     // union-find over proto vertices
     std::pmr::vector<int32_t> final_id_;   // per proto vertex: its mesh vertex
     std::pmr::vector<double> lengths_;     // reused: piece lengths, grid parameters
+    std::pmr::vector<int32_t> slide_arcs_; // per node: the two loop arcs a sliding landing lies between (-1: none)
+    std::pmr::vector<double> extend_;      // per arc end (2 e + 0: from, + 1: to): how far its vertices reach past it
+    std::pmr::vector<double> arc_length_;  // arc_length's cache (-1: not measured)
     // Reused: the current block's sides, rotated sides, the transition's spokes. Vectors of
     // vectors so that the inner ones take the arena too (assigning a pmr vector keeps its
     // old resource).
