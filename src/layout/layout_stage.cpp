@@ -13,7 +13,8 @@ namespace {
 
 // The trace steps tried, as multiples of SeparatrixOptions::step, in order. On the 20 of the
 // adversarial seeds 0-1199 whose layout failed at the step 0.25, 0.2 gave 9 layouts, 0.175 three
-// more and 0.3 one more (each mesh keeping the contract); 0.1, 0.125, 0.15 and 0.225 none besides.
+// more and 0.3 one more (11 of the 13 meshes keeping the contract); 0.1, 0.125, 0.15 and 0.225
+// none besides.
 constexpr double kStepScales[] = {1.0, 0.8, 0.7, 1.2};
 
 Separatrices traces(const TriMesh& mesh, const CrossField& field, const Metric& metric, const SeparatrixOptions& options,

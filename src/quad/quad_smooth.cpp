@@ -53,9 +53,9 @@ constexpr double kAreaKeepQuality = 0.4;
 // the areas refused spread the areas round it, so that the next round may take that place:
 // adversarial seeds 0-1199 meeting the contract, 1077 without, 1100 with it (0.4: 1100, 0.8: 1096).
 constexpr double kRoomKeepQuality = 0.6;
-// The repair, the polish and the area relief, run again while a quad is below repair_below:
-// each leaves places the others can improve (a vertex the relief moved, a star the polish
-// left once its neighbours moved).
+// The repair, the polish, the area relief and the room, run again while a few quads are below
+// repair_below: each leaves places the others can improve (a vertex the relief moved, a star
+// the polish left once its neighbours moved).
 // Adversarial seeds 0-599 and 600-1199 meeting the contract: 516 and 502 with one round,
 // 543 and 535 with three, 545 and 535 with five (before make_room); with it, 556 and 544 with
 // three rounds, 559 and 549 with six (560 and 547 once the area relief, too, keeps each quad's
@@ -73,8 +73,9 @@ public:
     Smoother(QuadMesh& mesh, const Layout& layout, const Metric& metric, const SmoothOptions& options,
              std::pmr::memory_resource* memory)
         : mesh_(mesh), layout_(layout), options_(options), quad_start_(memory), quad_list_(memory), corner_list_(memory),
-          neighbour_start_(memory), neighbour_list_(memory), along_(memory), parameter_(memory), parameter_place_(memory), window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory),
-          origin_(memory), scratch_windows_(memory), areas_(memory), floors_(memory), refused_(memory),
+          neighbour_start_(memory), neighbour_list_(memory), along_(memory), parameter_(memory), parameter_place_(memory),
+          window_of_(memory), windows_(memory), window_vertex_(memory), origin_of_(memory), origin_(memory),
+          scratch_windows_(memory), areas_(memory), floors_(memory), refused_(memory),
           box_start_(memory), boxes_(memory), tensor_(memory), largest_size_(memory), quality_(memory), after_(memory),
           spokes_(memory), wings_(memory), work_(memory), next_work_(memory), inverted_(memory), low_(memory),
           mark_(memory), stale_(memory), was_inverted_(memory), order_(memory) {
@@ -240,9 +241,9 @@ private:
         return c > 0 && c * c >= t2 * next2 * previous2;
     }
 
-    // Whether a quad's quality is below t, from quality_ as the polish leaves it (exact below
-    // polish_below; t must not be above it).
-    // Whether some quads are below t, and no more than kRoundsBelowShare of them (or kRoundsBelowLeast).
+    // Whether some quads' quality is below t, but no more than kRoundsBelowShare of them (or
+    // kRoundsBelowLeast), from quality_ as the polish leaves it (exact below polish_below; t
+    // must not be above it).
     bool few_below(double t) const {
         const auto below = std::count_if(quality_.begin(), quality_.end(), [&](double q) { return q < t; });
         return below > 0 && double(below) <= std::max(double(kRoundsBelowLeast), kRoundsBelowShare * double(quality_.size()));
