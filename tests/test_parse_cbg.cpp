@@ -260,6 +260,8 @@ std::vector<BadInput> bad_inputs() {
         {"loop folding back on itself", kHead + "loop\n  p 0 0\n  p 2 0\n  p 1 0\n  p 1 1\nend\n", G, 4, 3, "overlaps its segment from line 3"},
         {"loop touching itself", kHead + "loop\n  p 0 0\n  p 4 0\n  p 4 4\n  p 2 0\n  p 0 4\nend\n", G, 6, 3, "touches its segment from line 3"},
         {"huge coordinate", kHead + "loop\n  p 0 0\n  p 1e200 0\n  p 0 1\nend\n", G, 4, 3, "exceeds 1e150"},
+        // No size given: the circle's box made the default size overflow (fuzz_pipeline, CI).
+        {"circle too large for a default size", kHead + "circle 0 0 1e308\nrect -1 -1 1 1\n", G, 2, 1, "exceeds 1e150"},
         {"two crossing loops", kHead + "rect 0 0 2 2\nrect 1 1 3 3\n", G, 3, 1, "loops cross"},
         // the triangle's first segment, from (0,0) at line 4, shares the square's corner
         {"touching loops sharing a vertex", kHead + "rect 0 0 4 4\nloop\n  p 0 0\n  p 1 1\n  p 1 2\nend\n", G, 4, 3, "loops touch"},

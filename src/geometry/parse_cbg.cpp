@@ -326,8 +326,10 @@ private:
         for (const PendingCircle& c : circles_) {
             int64_t n = c.points;
             if (n == 0) {
+                // NaN where the default size overflowed (a circle's box past the range of a
+                // double): the fewest points, and validation names the coordinates.
                 double wanted = std::ceil(2 * kPi * c.radius / h);
-                n = wanted < double(kMinCirclePoints) ? kMinCirclePoints
+                n = !(wanted >= double(kMinCirclePoints)) ? kMinCirclePoints
                     : wanted > double(kMaxInputVertices) ? kMaxInputVertices + 1
                     : int64_t(wanted);
             }
