@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 
 #include "adversarial_domains.hpp"
@@ -17,12 +18,20 @@ namespace {
 constexpr int32_t kAdversarialOk = 191;
 constexpr int32_t kAerofoilOk = 12;
 
+void run_seed(uint64_t seed, cbtest::FamilyTally& tally) {
+    const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
+    cbtest::run_under_contract(d.name, d.text, tally);
+}
+
 cbtest::FamilyTally adversarial_slice(uint64_t first, int32_t count) {
     cbtest::FamilyTally tally;
-    for (int32_t k = 0; k < count; ++k) {
-        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(first + uint64_t(k));
-        cbtest::run_under_contract(d.name, d.text, tally);
-    }
+    for (int32_t k = 0; k < count; ++k) run_seed(first + uint64_t(k), tally);
+    return tally;
+}
+
+cbtest::FamilyTally adversarial_seeds(std::initializer_list<uint64_t> seeds) {
+    cbtest::FamilyTally tally;
+    for (uint64_t seed : seeds) run_seed(seed, tally);
     return tally;
 }
 
@@ -62,11 +71,7 @@ TEST_CASE("mesh contract: aerofoils from published coordinates in box and circul
 // and a corner on the wedge where a feature ends on a loop's side that the oracle did not
 // see (724). Each is refused or returned keeping the contract, never returned broken.
 TEST_CASE("mesh contract: the soak's findings are refused or kept, never returned broken") {
-    cbtest::FamilyTally t;
-    for (uint64_t seed : {269u, 724u, 1892u}) {
-        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
-        cbtest::run_under_contract(d.name, d.text, t);
-    }
+    const cbtest::FamilyTally t = adversarial_seeds({269, 724, 1892});
     MESSAGE(t.table("adversarial seeds 269, 724, 1892"));
     CHECK(t.count(cbtest::RunOutcome::invalid) == 0);
     CHECK(t.count(cbtest::RunOutcome::other_stage) == 0);
@@ -77,11 +82,7 @@ TEST_CASE("mesh contract: the soak's findings are refused or kept, never returne
 // the landings move along their loops (mesh_stage.cpp, spread_landings), and the meshes keep
 // the contract. Each had a quad edge under 1/20 of its size before.
 TEST_CASE("mesh contract: a landing beside a corner moves off it, and the mesh keeps the contract") {
-    cbtest::FamilyTally t;
-    for (uint64_t seed : {423u, 747u, 812u}) {
-        const cbtest::AdversarialDomain d = cbtest::adversarial_domain(seed);
-        cbtest::run_under_contract(d.name, d.text, t);
-    }
+    const cbtest::FamilyTally t = adversarial_seeds({423, 747, 812});
     MESSAGE(t.table("adversarial seeds 423, 747, 812"));
     CHECK(t.count(cbtest::RunOutcome::ok) == 3);
 }

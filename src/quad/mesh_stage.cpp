@@ -105,6 +105,7 @@ private:
                 proto_kind_[std::size_t(a.to)] = VertexKind::fixed;
             }
         let_landings_slide();
+        arc_length_.assign(layout_.arcs.size(), -1);
         spread_landings();
         arc_first_.resize(layout_.arcs.size());
         for (int32_t e = 0; e < int32_t(layout_.arcs.size()); ++e) {
@@ -149,7 +150,6 @@ private:
 
     // The metric length of an arc's polyline (its plain length where that is none).
     double arc_length(int32_t arc) {
-        if (arc_length_.empty()) arc_length_.assign(layout_.arcs.size(), -1);
         double& length = arc_length_[std::size_t(arc)];
         if (length >= 0) return length;
         const LayoutArc& a = layout_.arcs[std::size_t(arc)];

@@ -82,6 +82,8 @@ public:
         build_adjacency();
         build_metric_tensors(metric);
         measure_along_arcs();
+        parameter_.assign(mesh_.vertices.size(), 0);
+        parameter_place_.assign(mesh_.vertices.size(), Vec2{HUGE_VAL, HUGE_VAL});  // none measured yet
         build_arc_windows();
     }
 
@@ -586,8 +588,6 @@ private:
     // Where on_arc vertex v lies along its arc (nearest_on_whole_arc), measured again only once
     // it has moved: the windows are rebuilt every polish pass, and most vertices stay put.
     double arc_parameter(int32_t v) {
-        if (parameter_place_.empty()) parameter_place_.assign(mesh_.vertices.size(), Vec2{HUGE_VAL, HUGE_VAL});
-        if (parameter_.empty()) parameter_.assign(mesh_.vertices.size(), 0);
         if (!(parameter_place_[std::size_t(v)] == at(v))) {
             parameter_[std::size_t(v)] = nearest_on_whole_arc(mesh_.vertex_ref[std::size_t(v)], at(v), nullptr);
             parameter_place_[std::size_t(v)] = at(v);
